@@ -1,0 +1,112 @@
+"""A pybullet world of its own: DIRECT mode, own client id, fixed time step, seeded.
+
+Several worlds can live in one process (each has its own physics client). Nothing here touches a
+global random generator: the world's ``rng`` (from ``runtime.check_rng``) is the only source of
+randomness for the sensor models that run in it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..runtime import check_rng
+
+__all__ = ["WorldConfig", "World"]
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """Physics settings.
+
+    Attributes
+    ----------
+    time_step : float
+        Fixed simulation step, s (default 1 ms, the accelerometer's sampling period).
+    gravity : float
+        Gravitational acceleration, m/s² (applied along −z).
+    solver_iterations : int
+        pybullet constraint-solver iterations per step.
+    """
+
+    time_step: float = 1e-3
+    gravity: float = 9.81
+    solver_iterations: int = 50
+
+    def __post_init__(self):
+        if not (np.isfinite(self.time_step) and 0 < self.time_step <= 0.1):
+            raise ValueError(f"time_step must be in (0, 0.1] s; received {self.time_step}")
+        if not np.isfinite(self.gravity) or self.gravity < 0:
+            raise ValueError(f"gravity must be a non-negative finite number; received {self.gravity}")
+        if self.solver_iterations < 1:
+            raise ValueError(f"solver_iterations must be >= 1; received {self.solver_iterations}")
+
+
+class World:
+    """One pybullet physics client in DIRECT mode.
+
+    Parameters
+    ----------
+    config : WorldConfig
+    rng : None, int or numpy Generator
+        Source of all randomness in this world.
+
+    Use as a context manager, or call :meth:`close`.
+    """
+
+    def __init__(self, config: WorldConfig | None = None, rng=None) -> None:
+        import pybullet as p
+        import pybullet_data
+
+        self.config = config or WorldConfig()
+        self.rng = check_rng(rng)
+        self.p = p
+        self.client = p.connect(p.DIRECT)
+        if self.client < 0:
+            raise RuntimeError("pybullet could not start a DIRECT physics client")
+        p.resetSimulation(physicsClientId=self.client)
+        p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.client)
+        p.setGravity(0, 0, -self.config.gravity, physicsClientId=self.client)
+        p.setPhysicsEngineParameter(
+            fixedTimeStep=self.config.time_step,
+            numSolverIterations=self.config.solver_iterations,
+            deterministicOverlappingPairs=1,
+            physicsClientId=self.client,
+        )
+        self.time = 0.0
+        self.n_steps = 0
+
+    # pybullet call with this world's client id
+    def call(self, name: str, *args, **kwargs):
+        """Call ``pybullet.<name>(*args, physicsClientId=self.client, **kwargs)``."""
+        return getattr(self.p, name)(*args, physicsClientId=self.client, **kwargs)
+
+    def step(self, n: int = 1) -> None:
+        """Advance ``n`` fixed steps."""
+        for _ in range(int(n)):
+            self.p.stepSimulation(physicsClientId=self.client)
+        self.n_steps += int(n)
+        self.time = self.n_steps * self.config.time_step
+
+    @property
+    def connected(self) -> bool:
+        return self.client is not None and self.p.isConnected(physicsClientId=self.client)
+
+    def close(self) -> None:
+        """Disconnect the physics client (idempotent)."""
+        if self.client is not None and self.p.isConnected(physicsClientId=self.client):
+            self.p.disconnect(physicsClientId=self.client)
+        self.client = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
