@@ -1,0 +1,162 @@
+"""Materials: the physical parameters that the skin's sensor models read, in SI units.
+
+A :class:`Material` bundles what each exploratory action probes (kaboli-ral §IV):
+
+* **pressing → stiffness.** ``stiffness`` is the object's local contact stiffness under one skin
+  cell (N/m, the force per metre of indentation on a 14-mm cell footprint). For a foam of Young's
+  modulus ``E`` and thickness ``t`` it is about ``E · A_cell / t`` (``A_cell`` ≈ 1.7 cm²): a
+  polyurethane sponge (E ≈ 20 kPa, t = 3 cm) gives ≈ 100 N/m, a rigid plastic or glass wall
+  ≥ 10⁵ N/m. The skin's own elastomer cover is in series with it (see ``sim.skin``), so every rigid
+  object reads roughly the same — that is why pressing is the least informative action on rigid
+  objects (kaboli-ral §VII-B2).
+* **sliding → texture.** :class:`TextureModel` is a band-limited random height profile (RMS
+  roughness ``rms_roughness`` and Gaussian correlation length ``correlation_length``) plus an
+  optional regular (periodic) component of wavelength ``period`` — regular vs irregular textures.
+* **static contact → thermal cues.** ``thermal_conductivity`` k (W/(m·K)), ``density`` ρ (kg/m³)
+  and ``specific_heat`` c (J/(kg·K)) give the thermal effusivity e = √(kρc) (W·s^½/(m²·K)) that
+  sets the contact temperature of two semi-infinite bodies (``sim.sensors``). ``effusivity``
+  may be overridden for composites (a liquid-filled bottle: a thin plastic wall over water).
+
+Values are representative handbook figures (room temperature), chosen so that the papers'
+qualitative structure exists; the design rationale is narrated in ``notebooks/01``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+__all__ = ["TextureModel", "Material", "MATERIALS"]
+
+
+def _positive(name: str, value: float, *, allow_zero: bool = False) -> None:
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    if not ok or value < 0 or (value == 0 and not allow_zero):
+        need = "non-negative" if allow_zero else "positive"
+        raise ValueError(f"{name} must be a {need} finite number; received {value!r}")
+
+
+@dataclass(frozen=True)
+class TextureModel:
+    """Surface texture: random height profile plus an optional regular component.
+
+    Attributes
+    ----------
+    rms_roughness : float
+        RMS height of the random (irregular) component, m (Rq; 1 µm polished glass … 150 µm foam).
+    correlation_length : float
+        Gaussian correlation length of the random component, m (its spatial bandwidth: at a
+        sliding speed v the vibration's main frequencies are about v / correlation_length).
+    period : float
+        Wavelength of the regular component, m (0: none).
+    period_amplitude : float
+        RMS height of the regular component, m (0: none).
+    """
+
+    rms_roughness: float = 5e-6
+    correlation_length: float = 1e-3
+    period: float = 0.0
+    period_amplitude: float = 0.0
+
+    def __post_init__(self):
+        _positive("rms_roughness", self.rms_roughness, allow_zero=True)
+        _positive("correlation_length", self.correlation_length)
+        _positive("period", self.period, allow_zero=True)
+        _positive("period_amplitude", self.period_amplitude, allow_zero=True)
+        if self.period_amplitude > 0 and self.period == 0:
+            raise ValueError("period must be positive when period_amplitude > 0; received period=0")
+
+    @property
+    def asperity_slope(self) -> float:
+        """Dimensionless RMS slope of the profile, ≈ Rq / λc (+ 2π·A_p / period); the tactile
+        'roughness' that drives the sliding vibration."""
+        s = self.rms_roughness / self.correlation_length
+        if self.period > 0:
+            s = math.hypot(s, 2 * math.pi * self.period_amplitude / self.period)
+        return s
+
+
+@dataclass(frozen=True)
+class Material:
+    """Physical parameters of an object's material (SI units).
+
+    Attributes
+    ----------
+    name : str
+    stiffness : float
+        Local contact stiffness under one skin cell, N/m.
+    damping : float
+        Contact damping under one skin cell, N·s/m.
+    friction : float
+        Coulomb friction coefficient against the skin's silicone cover (dimensionless).
+    texture : TextureModel
+    thermal_conductivity : float
+        k, W/(m·K).
+    density : float
+        ρ, kg/m³.
+    specific_heat : float
+        c, J/(kg·K).
+    effusivity_override : float
+        Effective thermal effusivity, W·s^½/(m²·K), for composites (0: use √(kρc)).
+    """
+
+    name: str
+    stiffness: float
+    damping: float
+    friction: float
+    texture: TextureModel = field(default_factory=TextureModel)
+    thermal_conductivity: float = 0.2
+    density: float = 1000.0
+    specific_heat: float = 1500.0
+    effusivity_override: float = 0.0
+
+    def __post_init__(self):
+        if not isinstance(self.name, str) or not self.name:
+            raise ValueError(f"name must be a non-empty string; received {self.name!r}")
+        _positive("stiffness", self.stiffness)
+        _positive("damping", self.damping, allow_zero=True)
+        _positive("friction", self.friction, allow_zero=True)
+        if not isinstance(self.texture, TextureModel):
+            raise TypeError(f"texture must be a TextureModel; received {type(self.texture).__name__}")
+        _positive("thermal_conductivity", self.thermal_conductivity)
+        _positive("density", self.density)
+        _positive("specific_heat", self.specific_heat)
+        _positive("effusivity_override", self.effusivity_override, allow_zero=True)
+
+    @property
+    def effusivity(self) -> float:
+        """Thermal effusivity e = √(kρc), W·s^½/(m²·K) (or ``effusivity_override``)."""
+        if self.effusivity_override > 0:
+            return self.effusivity_override
+        return math.sqrt(self.thermal_conductivity * self.density * self.specific_heat)
+
+    @property
+    def diffusivity(self) -> float:
+        """Thermal diffusivity α = k/(ρc), m²/s."""
+        return self.thermal_conductivity / (self.density * self.specific_heat)
+
+
+def _m(name, stiffness, damping, friction, rq, lc, k, rho, c, period=0.0, amp=0.0, eff=0.0) -> Material:
+    return Material(name, stiffness, damping, friction, TextureModel(rq, lc, period, amp), k, rho, c, eff)
+
+
+#: Base materials (handbook values; stiffness is per 14-mm cell footprint, see module doc).
+MATERIALS: dict[str, Material] = {
+    m.name: m
+    for m in [
+        #  name                 k_c N/m  c N·s/m  mu    Rq m    lc m    k W/mK  rho   c_p
+        _m("polyurethane_foam_soft", 60.0, 2.0, 0.9, 60e-6, 1.2e-3, 0.035, 25, 1400),
+        _m("polyurethane_foam", 160.0, 3.0, 0.9, 90e-6, 1.0e-3, 0.04, 35, 1400),
+        _m("eva_foam", 1200.0, 6.0, 0.8, 25e-6, 0.8e-3, 0.05, 90, 1800),
+        _m("abs_plastic", 4e5, 40.0, 0.5, 1.5e-6, 1.0e-3, 0.17, 1050, 1400),
+        _m("hdpe_plastic", 2e5, 40.0, 0.45, 2.0e-6, 1.2e-3, 0.45, 950, 1900),
+        _m("glass", 2e6, 60.0, 0.4, 0.3e-6, 2.0e-3, 1.0, 2500, 840),
+        _m("steel", 5e6, 80.0, 0.35, 1.0e-6, 1.0e-3, 16.0, 7900, 500),
+        _m("aluminium", 3e6, 80.0, 0.35, 1.0e-6, 1.0e-3, 205.0, 2700, 900),
+        _m("cardboard", 4e4, 20.0, 0.6, 30e-6, 2.0e-3, 0.06, 300, 1400),
+        _m("wood", 5e5, 50.0, 0.5, 10e-6, 1.5e-3, 0.15, 600, 1700),
+        _m("rubber", 6e3, 15.0, 1.0, 5e-6, 1.0e-3, 0.16, 1100, 2000),
+        _m("felt", 500.0, 5.0, 0.8, 120e-6, 0.4e-3, 0.04, 150, 1300),
+        _m("ceramic", 3e6, 60.0, 0.45, 3e-6, 1.0e-3, 1.5, 2300, 850),
+    ]
+}
