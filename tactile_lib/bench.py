@@ -18,7 +18,6 @@ __all__ = ["BenchResult", "BENCHMARK_MODULES", "timeit", "run_benchmarks", "form
 
 #: chapter -> module that defines ``benchmarks(quick)``.
 BENCHMARK_MODULES: dict[str, str] = {
-    "foundation": "tactile_lib.bench_foundation",
     "01 skin simulation": "tactile_lib.sim.bench",
     "02 pre-touch": "tactile_lib.pretouch.bench",
     "03-04 active learning": "tactile_lib.active.bench",

@@ -1,0 +1,155 @@
+"""``tactile-workbook``: run the workbook, its benchmarks, its datasets, or open JupyterLab.
+
+Subcommands
+-----------
+run [NOTEBOOK ...] [--scale default|paper]
+    Execute the notebooks in order (all by default) headless with nbclient; executed copies go to
+    ``.executed/`` (git-ignored), recordings to ``recordings/``. Stops at the first failing
+    notebook with its error and exit status 1. Prints the scoreboard of registered claims.
+bench [CHAPTER ...] [--quick]
+    Print the benchmark ratio table.
+datasets [NAME ...]
+    Regenerate the committed datasets (same seed → the same bytes).
+lab
+    Open JupyterLab on notebooks/.
+check
+    Check every notebook against the output policy.
+refresh NOTEBOOK ...
+    (authors) Execute notebooks and write them back with outputs kept only in the
+    ``# NBVAL_CHECK_OUTPUT`` cells, the committed form.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import subprocess
+import sys
+
+from .runtime import NOTEBOOKS_DIR, SCALES
+
+#: dataset name -> module with ``main()`` that regenerates it
+DATASET_GENERATORS: dict[str, str] = {
+    "kaboli_ral": "tactile_lib.datasets.skin",
+    "kaboli_attl": "tactile_lib.datasets.skin",
+    "kirby_uskin": "tactile_lib.datasets.uskin",
+}
+
+
+def _cmd_run(args) -> int:
+    from .experiments import format_scoreboard, load_claims
+    from .notebooks import EXECUTED_DIR, execute_notebook, resolve_notebooks
+
+    try:
+        notebooks = resolve_notebooks(args.notebooks)
+    except ValueError as exc:
+        print(f"tactile-workbook run: {exc}", file=sys.stderr)
+        return 2
+    if not notebooks:
+        print("tactile-workbook run: no notebooks found in notebooks/", file=sys.stderr)
+        return 2
+    claims = []
+    for nb in notebooks:
+        print(f"▶ {nb.stem} (scale {args.scale}) …", flush=True)
+        res = execute_notebook(nb, scale=args.scale, timeout=args.timeout)
+        if not res.ok:
+            print(f"✗ {nb.stem} failed after {res.seconds:.0f} s; executed copy: {res.executed_copy}", file=sys.stderr)
+            print(res.error, file=sys.stderr)
+            return 1
+        print(f"✓ {nb.stem} in {res.seconds:.0f} s", flush=True)
+        if res.claims_file.exists():
+            claims.extend(load_claims(res.claims_file))
+    print()
+    print("Scoreboard of registered claims (measured in this run)")
+    print(format_scoreboard(claims))
+    print(f"\nExecuted notebooks: {EXECUTED_DIR}/ · recordings: see `rerun recordings/<name>.rrd`")
+    return 0
+
+
+def _cmd_bench(args) -> int:
+    from .bench import format_bench, run_benchmarks
+
+    print(format_bench(run_benchmarks(args.chapters or None, quick=args.quick)))
+    return 0
+
+
+def _cmd_datasets(args) -> int:
+    names = args.names or sorted(DATASET_GENERATORS)
+    unknown = [n for n in names if n not in DATASET_GENERATORS]
+    if unknown:
+        print(f"tactile-workbook datasets: unknown {unknown}; valid: {', '.join(sorted(DATASET_GENERATORS))}",
+              file=sys.stderr)
+        return 2
+    done = set()
+    for name in names:
+        module = DATASET_GENERATORS[name]
+        if module in done:
+            continue
+        importlib.import_module(module).main()
+        done.add(module)
+    return 0
+
+
+def _cmd_lab(args) -> int:
+    return subprocess.call([sys.executable, "-m", "jupyterlab", f"--notebook-dir={NOTEBOOKS_DIR}"])
+
+
+def _cmd_check(args) -> int:
+    from .notebooks import list_notebooks, policy_violations
+
+    bad = [v for nb in list_notebooks() for v in policy_violations(nb)]
+    print("\n".join(bad) if bad else "All notebooks follow the output policy.")
+    return 1 if bad else 0
+
+
+def _cmd_refresh(args) -> int:
+    from .notebooks import refresh_check_outputs, resolve_notebooks
+
+    try:
+        notebooks = resolve_notebooks(args.notebooks)
+    except ValueError as exc:
+        print(f"tactile-workbook refresh: {exc}", file=sys.stderr)
+        return 2
+    for nb in notebooks:
+        run = refresh_check_outputs(nb)
+        print(f"refreshed {nb.name} ({run.seconds:.0f} s)")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="tactile-workbook", description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="execute the workbook's notebooks and print the claims scoreboard")
+    run.add_argument("notebooks", nargs="*", help="notebook names or numbers (default: all, in order)")
+    run.add_argument("--scale", choices=SCALES, default=os.environ.get("TACTILE_SCALE") or "default")
+    run.add_argument("--timeout", type=int, default=1800, help="per-cell timeout, s")
+    run.set_defaults(func=_cmd_run)
+    bench = sub.add_parser("bench", help="print the benchmark ratio table")
+    bench.add_argument("chapters", nargs="*", help="substring of a chapter label, e.g. 02")
+    bench.add_argument("--quick", action="store_true", help="smaller problem sizes")
+    bench.set_defaults(func=_cmd_bench)
+    ds = sub.add_parser("datasets", help="regenerate the committed datasets")
+    ds.add_argument("names", nargs="*")
+    ds.set_defaults(func=_cmd_datasets)
+    sub.add_parser("lab", help="open JupyterLab on notebooks/").set_defaults(func=_cmd_lab)
+    ref = sub.add_parser("refresh", help="(authors) execute notebooks and keep only the checked outputs")
+    ref.add_argument("notebooks", nargs="+")
+    ref.set_defaults(func=_cmd_refresh)
+    sub.add_parser("check", help="check the notebook output policy").set_defaults(func=_cmd_check)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:
+        return int(exc.code or 0)
+    if getattr(args, "scale", None) and args.scale not in SCALES:
+        parser.error(f"--scale must be one of {', '.join(SCALES)}")
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

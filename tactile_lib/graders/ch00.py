@@ -1,0 +1,35 @@
+"""Graders for notebook 00's exercises."""
+
+import numpy as np
+
+from .. import skin_spec
+from ..exercises import register_exercise
+
+
+def _close(expected, tol, hint):
+    def grader(answer):
+        value = float(answer)
+        return (bool(np.isfinite(value) and abs(value - expected) <= tol), "" if abs(value - expected) <= tol else hint)
+
+    return grader
+
+
+register_exercise(
+    "00.1",
+    "Normalised Shannon entropy of a 27 × 24 × 10 occupancy grid with every cell at p = 0.5.",
+    _close(1.0, 1e-9, "each binary cell at p = 0.5 carries one full bit; normalise by the number of cells."),
+)
+register_exercise(
+    "00.2",
+    "Mean normalised proximity reading at d = 1 cm (kaboli-ral §VII-B1).",
+    _close(float(skin_spec.PROXIMITY_MEAN[list(skin_spec.PROXIMITY_DISTANCES_M).index(0.01)]), 1e-9,
+           "look up tactile_lib.skin_spec.PROXIMITY_MEAN at the index of 0.01 m in PROXIMITY_DISTANCES_M."),
+)
+register_exercise(
+    "00.3",
+    "Interpolating linearly between calibration points, at what distance (m) does the mean reading reach 0.5?",
+    _close(float(np.interp(0.5, skin_spec.PROXIMITY_MEAN, skin_spec.PROXIMITY_DISTANCES_M)), 2e-4,
+           "the mean rises as d falls; np.interp needs increasing x, so interpolate d as a function of the mean.",
+           ),
+    points=2,
+)

@@ -1,0 +1,38 @@
+"""Test harness for unit tests and notebooks (nbval).
+
+Set before anything imports matplotlib, numpy's BLAS or starts a notebook kernel (kernels inherit
+this environment): headless matplotlib, one BLAS/OpenMP thread, recordings into a temporary
+folder, claims into a temporary file, rerun analytics off.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+_TMP = Path(tempfile.mkdtemp(prefix="tactile-tests-"))
+os.environ["MPLBACKEND"] = "Agg"
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS"):
+    os.environ[_var] = "1"
+os.environ["TACTILE_RECORDINGS"] = str(_TMP / "recordings")
+os.environ["TACTILE_CLAIMS_FILE"] = str(_TMP / "claims.json")
+os.environ.setdefault("TACTILE_SCALE", "default")
+os.environ.setdefault("PYTHONHASHSEED", "0")
+# Kernels started by nbval: DeprecationWarnings raised from tactile_lib are errors there too
+# (tactile_lib/__init__.py installs the filter when this is set; pyproject does it for pytest).
+os.environ["TACTILE_STRICT_WARNINGS"] = "1"
+
+_rerun = shutil.which("rerun") or str(Path(sys.executable).with_name("rerun"))
+if Path(_rerun).exists():
+    subprocess.run([_rerun, "analytics", "disable"], capture_output=True, check=False)
+
+
+def pytest_sessionfinish(session, exitstatus):
+    shutil.rmtree(_TMP, ignore_errors=True)
+
+# The policy-test fixtures are deliberately bad notebooks: never let nbval execute them.
+collect_ignore_glob = ["fixtures/*.ipynb"]

@@ -1,0 +1,96 @@
+import json
+
+import numpy as np
+import pytest
+
+from tactile_lib import experiments as ex
+
+
+def noisy_curve(rng, repetition, n_points=4):
+    """Module level, so joblib can pickle it."""
+    noise = rng.normal(size=n_points)
+    return [{"x": i, "y": float(i + noise[i])} for i in range(n_points)]
+
+
+def one_row(rng, repetition):
+    return {"value": float(rng.random())}
+
+
+def test_run_repetitions_tidy_table():
+    df = ex.run_repetitions(noisy_curve, 3, rng=0, progress=False)
+    assert list(df.columns) == ["repetition", "x", "y"]
+    assert len(df) == 12
+    assert df["repetition"].tolist() == [0] * 4 + [1] * 4 + [2] * 4
+
+
+def test_run_repetitions_same_for_any_n_jobs():
+    a = ex.run_repetitions(noisy_curve, 4, rng=11, n_jobs=1, progress=False)
+    b = ex.run_repetitions(noisy_curve, 4, rng=11, n_jobs=2, progress=False)
+    np.testing.assert_array_equal(a.to_numpy(), b.to_numpy())
+
+
+def test_run_repetitions_seed_matters_and_reps_differ():
+    a = ex.run_repetitions(one_row, 3, rng=1, progress=False)["value"].to_numpy()
+    b = ex.run_repetitions(one_row, 3, rng=2, progress=False)["value"].to_numpy()
+    assert len(set(a)) == 3 and not np.array_equal(a, b)
+
+
+def test_run_repetitions_kwargs_forwarded():
+    df = ex.run_repetitions(noisy_curve, 2, rng=0, progress=False, n_points=2)
+    assert len(df) == 4
+
+
+@pytest.mark.parametrize("n", [0, -1, 1.5, True])
+def test_run_repetitions_rejects_bad_count(n):
+    with pytest.raises(ValueError, match="n_repetitions"):
+        ex.run_repetitions(one_row, n, rng=0, progress=False)
+
+
+def test_run_repetitions_rejects_bad_return_and_jobs():
+    with pytest.raises(TypeError, match="mapping"):
+        ex.run_repetitions(lambda rng, repetition: 3.0, 1, rng=0, progress=False)
+    with pytest.raises(ValueError, match="repetition"):
+        ex.run_repetitions(lambda rng, repetition: {"repetition": 1}, 1, rng=0, progress=False)
+    with pytest.raises(ValueError, match="n_jobs"):
+        ex.run_repetitions(one_row, 1, rng=0, n_jobs=0, progress=False)
+    with pytest.raises(TypeError, match="callable"):
+        ex.run_repetitions(3, 1, rng=0, progress=False)
+
+
+def test_register_claim_persists_and_replaces(tmp_path, monkeypatch):
+    f = tmp_path / "claims.json"
+    monkeypatch.setenv("TACTILE_CLAIMS_FILE", str(f))
+    ex.clear_claims()
+    ex.register_claim("kaboli-ral", "entropy lower", "≈30 %", 0.25, True, criterion="active < uniform")
+    ex.register_claim("kaboli-ral", "entropy lower", "≈30 %", 0.5, False)
+    ex.register_claim("kirby-uskin", "RF best", "72 %", np.float64(0.61234), True)
+    claims = ex.load_claims(f)
+    assert [(c.claim, c.measured, c.holds) for c in claims] == [("entropy lower", "0.5", False), ("RF best", "0.612", True)]
+    assert len(ex.registered_claims()) == 2
+    table = ex.claims_table()
+    assert list(table["paper"]) == ["kaboli-ral", "kirby-uskin"]
+    board = ex.format_scoreboard(claims)
+    assert "DOES NOT HOLD" in board and "1 of 2 claims hold" in board
+    assert json.loads(f.read_text())[0]["paper"] == "kaboli-ral"
+
+
+def test_register_claim_bad_input(monkeypatch):
+    monkeypatch.delenv("TACTILE_CLAIMS_FILE", raising=False)
+    with pytest.raises(ValueError, match="paper"):
+        ex.register_claim("", "c", 1, 1, True)
+    with pytest.raises(TypeError, match="holds"):
+        ex.register_claim("p", "c", 1, 1, "yes")
+    with pytest.raises(ValueError, match="finite"):
+        ex.register_claim("p", "c", 1, float("nan"), True)
+
+
+def test_load_claims_errors(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        ex.load_claims(tmp_path / "none.json")
+    (tmp_path / "bad.json").write_text("{")
+    with pytest.raises(ValueError, match="not valid JSON"):
+        ex.load_claims(tmp_path / "bad.json")
+
+
+def test_empty_scoreboard():
+    assert ex.format_scoreboard([]) == "No claims registered."

@@ -1,0 +1,102 @@
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tactile_lib import recording as R
+
+
+def _write_demo(folder):
+    rec = R.start_recording("unit_demo", folder=folder)
+    t = np.linspace(0, 1, 11)
+    rec.log_series("skin/cell_0/force", t, np.sin(t))
+    rec.log_series("skin/cell_0/acceleration", t, np.stack([t, t, t], axis=1))
+    rec.log_points("points/visual", np.zeros((4, 3)), step=0)
+    rec.log_boxes("world/objects", np.zeros((2, 3)), np.full((2, 3), 0.05), labels=["a", "b"], step=0)
+    rec.log_trajectory("world/end_effector/path", np.random.default_rng(0).random((5, 3)), step=1)
+    rec.log_pose("world/end_effector", [0.0, 0.0, 0.2], step=1)
+    rec.log_grid("grid/occupancy", np.full((3, 2, 2), 0.5), origin=[0, 0, 0], cell_size=0.04, step=2)
+    rec.log_bars("learning/posterior", [0.2, 0.8], step=2)
+    rec.log_text("learning/action", "press", step=2)
+    rec.log_heatmap("learning/competence", np.eye(3), step=2)
+    rec.log_scalar("learning/accuracy", 0.5, step=3)
+    rec.log_arrows("world/forces", np.zeros((2, 3)), np.ones((2, 3)), sim_time=0.5)
+    return rec.close()
+
+
+def test_recording_round_trip(tmp_path):
+    path = _write_demo(tmp_path)
+    assert path == tmp_path / "unit_demo.rrd" and path.stat().st_size > 0
+    paths = R.read_entity_paths(path)
+    for expected in ["/skin/cell_0/force", "/skin/cell_0/acceleration", "/points/visual", "/world/objects",
+                     "/grid/occupancy", "/learning/posterior", "/learning/accuracy", "/world/end_effector"]:
+        assert expected in paths
+
+
+def test_recording_verifies_with_rerun_cli(tmp_path):
+    path = _write_demo(tmp_path)
+    rerun = Path(sys.executable).with_name("rerun")
+    if not rerun.exists():
+        pytest.skip("rerun CLI not installed beside this Python")
+    res = subprocess.run([str(rerun), "rrd", "verify", str(path)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+
+
+def test_recording_id_deterministic():
+    assert R.recording_id_for("02_x") == R.recording_id_for("02_x")
+    assert R.recording_id_for("02_x") != R.recording_id_for("03_x")
+
+
+def test_disabled_recording_is_noop(monkeypatch, tmp_path):
+    monkeypatch.setenv("TACTILE_RERUN", "off")
+    rec = R.start_recording("off_demo", folder=tmp_path)
+    assert not rec.enabled and rec.path is None
+    rec.log_scalar("learning/x", 1.0)
+    assert rec.close() is None
+    assert not list(tmp_path.iterdir())
+
+
+def test_blueprint_registry(tmp_path):
+    import rerun.blueprint as rrb
+
+    R.register_blueprint("bp_demo", lambda: rrb.Blueprint(rrb.TimeSeriesView(origin="learning")))
+    assert R.blueprint_for("bp_demo") is not None
+    assert R.blueprint_for("nothing_registered") is None
+    rec = R.start_recording("bp_demo", folder=tmp_path)
+    rec.log_scalar("learning/acc", 0.1, step=0)
+    rec.close()
+    with pytest.raises(TypeError):
+        R.register_blueprint("x", 3)
+
+
+@pytest.mark.parametrize("stem", ["", "a/b", 3])
+def test_bad_stem(stem):
+    with pytest.raises(ValueError, match="stem"):
+        R.start_recording(stem)
+
+
+def test_bad_arrays(tmp_path):
+    rec = R.start_recording("bad_inputs", folder=tmp_path)
+    with pytest.raises(ValueError, match=r"shape \(n, 3\)"):
+        rec.log_points("points/visual", np.zeros((4, 2)))
+    with pytest.raises(ValueError, match="finite"):
+        rec.log_points("points/visual", np.full((1, 3), np.nan))
+    with pytest.raises(ValueError, match="within"):
+        rec.log_grid("grid/o", np.full((2, 2, 2), 1.5), [0, 0, 0], 0.1)
+    with pytest.raises(ValueError, match="times must"):
+        rec.log_series("skin/x", np.arange(3), np.arange(4))
+    with pytest.raises(ValueError, match="timeline"):
+        rec.log_series("skin/x", np.arange(3), np.arange(3), timeline="wall")
+    with pytest.raises(ValueError, match="quaternion"):
+        rec.log_pose("world/ee", [0, 0, 0], [0, 0, 0, 0])
+    with pytest.raises(ValueError, match="finite"):
+        rec.log_scalar("learning/x", float("inf"))
+    rec.close()
+
+
+def test_probability_colors_monotone():
+    c = R.probability_colors(np.array([0.0, 0.5, 1.0]))
+    assert c.dtype == np.uint8 and c.shape == (3, 4)
+    assert c[0, 0] < c[1, 0] < c[2, 0] and c[0, 2] > c[2, 2]
