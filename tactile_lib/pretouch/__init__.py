@@ -1,0 +1,30 @@
+"""Active pre-touch exploration of an unknown workspace (kaboli-ral §III, §VII-B1).
+
+Independent of pybullet: everything takes arrays (sensor positions and proximity readings), so it
+runs on the pybullet scene (``tactile_lib.sim.pretouch_scene``), on the synthetic workspace here,
+or on a real skin.
+
+* :mod:`.config` — :class:`PretouchConfig`, the paper's defaults;
+* :mod:`.grid` — occupancy grid, proximity likelihood, Eq. 1 fusion, normalised entropy;
+* :mod:`.planner` — Eq. 2–3 next-best location with the non-detection update; uniform sweep and
+  random baselines; :func:`explore`;
+* :mod:`.clustering` — threshold → 26-connected labelling → k-means → boxes; scoring;
+* :mod:`.synthetic` — boxes on a table read by the proximity model;
+* :mod:`.bench` — the chapter's benchmarks.
+"""
+
+from .clustering import Box, box_iou, localise_objects, score_localisation, threshold_clusters
+from .config import PretouchConfig
+from .grid import (OccupancyGrid, column_posterior, normalised_entropy, proximity_log_likelihood,
+                   proximity_mean_std)
+from .planner import (STRATEGIES, ActivePlanner, ExplorationResult, RandomPlanner, SweepPlanner,
+                      detection_kernel, detection_probability, explore, make_planner, neighbours)
+from .synthetic import SyntheticWorkspace, points_in_boxes, random_layout
+
+__all__ = [
+    "PretouchConfig", "OccupancyGrid", "column_posterior", "normalised_entropy", "proximity_mean_std",
+    "proximity_log_likelihood", "STRATEGIES", "ActivePlanner", "SweepPlanner", "RandomPlanner",
+    "make_planner", "detection_probability", "detection_kernel", "neighbours", "explore",
+    "ExplorationResult", "Box", "threshold_clusters", "localise_objects", "box_iou",
+    "score_localisation", "SyntheticWorkspace", "random_layout", "points_in_boxes",
+]

@@ -1,0 +1,317 @@
+"""The workspace as an occupancy probability grid, updated from proximity readings (kaboli-ral §III-B, Eq. 1).
+
+The skin is held horizontal at the top of the workspace. Each proximity sensor looks straight
+down its *column* of ``m`` cells (the orange cells of the paper's Fig. 3). What the reading
+measures is the distance to the *first* occupied cell of that column — or to the table below the
+workspace when the column is empty. The filter therefore uses the first-hit forward model:
+
+* hypothesis ``k < m``: cells ``0 … k−1`` (counted from the top) are free and cell ``k`` is
+  occupied, prior mass ``P_k = p_k ∏_{i<k} (1 − p_i)``; the sensor sees the object's top at a
+  depth inside cell ``k``;
+* hypothesis ``m``: the whole column is free, mass ``∏_i (1 − p_i)``; the sensor sees the table
+  at the workspace height ``H``.
+
+The likelihood of a reading ``z`` under a hypothesis is the paper's Gaussian ``N(μ(d), σ(d))``
+(§VII-B1 calibration table, linearly interpolated in ``d`` and averaged over a few depths inside
+the cell). Readings of several sensors are independent given the column (Eq. 1), so their
+log-likelihoods add per hypothesis; one exact Bayes update then gives every cell's posterior
+marginal
+
+    P(occ_j | z) = [ p_j Σ_{k<j} P_k L_k + P_j L_j ] / Σ_k P_k L_k,
+
+(the cell is either the first hit, or lies below an earlier first hit and keeps its prior). Cells
+are then stored independently again — the usual occupancy-grid factorisation. Cells below an
+object's top are occluded: they keep their prior, which is why the normalised entropy has a floor
+in a cluttered workspace.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..skin_spec import PROXIMITY_DISTANCES_M, PROXIMITY_MEAN, PROXIMITY_STD
+from .config import PretouchConfig
+
+__all__ = [
+    "proximity_mean_std",
+    "proximity_log_likelihood",
+    "column_posterior",
+    "binary_entropy",
+    "normalised_entropy",
+    "check_readings",
+    "OccupancyGrid",
+]
+
+# The table sorted by increasing distance.
+_D = PROXIMITY_DISTANCES_M[::-1].copy()
+_MU = PROXIMITY_MEAN[::-1].copy()
+_SD = PROXIMITY_STD[::-1].copy()
+#: Decay of the mean per metre beyond the table, from its last step (4 → 5 cm: 0.015 → 0.008).
+_DECAY_PER_M = float(np.log(PROXIMITY_MEAN[0] / PROXIMITY_MEAN[1]) / (PROXIMITY_DISTANCES_M[0] - PROXIMITY_DISTANCES_M[1]))
+_LOG_SQRT_2PI = 0.5 * np.log(2.0 * np.pi)
+
+
+def proximity_mean_std(distance_m, beyond_table: str = "extrapolate") -> tuple[np.ndarray, np.ndarray]:
+    """Mean and standard deviation of the normalised proximity reading at a distance (kaboli-ral §VII-B1).
+
+    Parameters
+    ----------
+    distance_m : float or ndarray
+        Sensor-to-surface distance, m, >= 0.
+    beyond_table : {"extrapolate", "clamp"}
+        Beyond the table's 5 cm the mean either continues the table's exponential decay
+        (``0.008 · (0.008/0.015)^((d − 5 cm)/1 cm)``) or stays at the 5 cm value; σ stays at its
+        5 cm value (0.003) in both cases.
+
+    Returns
+    -------
+    mean, std : ndarray, same shape as ``distance_m``
+        Dimensionless readings in [0, 1].
+    """
+    d = np.asarray(distance_m, dtype=float)
+    if not np.all(np.isfinite(d)) or np.any(d < 0):
+        raise ValueError("distance_m must be finite and >= 0 (metres)")
+    if beyond_table not in ("extrapolate", "clamp"):
+        raise ValueError(f"beyond_table must be 'extrapolate' or 'clamp'; received {beyond_table!r}")
+    mu = np.interp(d, _D, _MU)
+    sd = np.interp(d, _D, _SD)
+    if beyond_table == "extrapolate":
+        far = d > _D[-1]
+        mu = np.where(far, _MU[-1] * np.exp(_DECAY_PER_M * (d - _D[-1])), mu)
+    return mu, sd
+
+
+def proximity_log_likelihood(readings, distance_m, beyond_table: str = "extrapolate") -> np.ndarray:
+    """log p(z | d): the Gaussian sensor likelihood for every reading and distance.
+
+    Parameters
+    ----------
+    readings : ndarray of shape (n,)
+        Normalised readings in [0, 1].
+    distance_m : ndarray of shape (k,)
+        Distances, m.
+
+    Returns
+    -------
+    ndarray of shape (n, k)
+    """
+    z = check_readings(readings)
+    mu, sd = proximity_mean_std(np.atleast_1d(np.asarray(distance_m, dtype=float)), beyond_table)
+    r = (z[:, None] - mu[None, :]) / sd[None, :]
+    return -0.5 * r * r - np.log(sd)[None, :] - _LOG_SQRT_2PI
+
+
+def check_readings(readings, name: str = "readings") -> np.ndarray:
+    """Validate proximity readings: a 1-D finite array in [0, 1]; returns it as float."""
+    z = np.asarray(readings, dtype=float)
+    if z.ndim != 1:
+        raise ValueError(f"{name} must have shape (n,); received shape {z.shape}")
+    if not np.all(np.isfinite(z)):
+        raise ValueError(f"{name} must be finite; received NaN or inf")
+    if z.size and (z.min() < 0.0 or z.max() > 1.0):
+        raise ValueError(f"{name} must lie in [0, 1]; received values in [{z.min():.4g}, {z.max():.4g}]")
+    return z
+
+
+def column_posterior(prior, log_likelihood, prob_floor: float = 1e-9) -> np.ndarray:
+    """Exact Bayes update of columns of independent cells under the first-hit model (Eq. 1).
+
+    Parameters
+    ----------
+    prior : ndarray of shape (c, m)
+        Occupancy probabilities of ``c`` columns of ``m`` cells, cell 0 nearest the sensor.
+    log_likelihood : ndarray of shape (c, m + 1)
+        ``log p(z | first hit in cell k)`` for ``k < m`` and ``log p(z | column free)`` at ``k = m``
+        (the sum over all fused readings of that column).
+    prob_floor : float
+        Results are clipped to ``[prob_floor, 1 − prob_floor]``.
+
+    Returns
+    -------
+    ndarray of shape (c, m)
+        Posterior occupancy marginals ``P(occ_j | z)``.
+    """
+    p = np.asarray(prior, dtype=float)
+    ll = np.asarray(log_likelihood, dtype=float)
+    if p.ndim != 2 or ll.ndim != 2 or ll.shape != (p.shape[0], p.shape[1] + 1):
+        raise ValueError(
+            f"prior must have shape (c, m) and log_likelihood (c, m + 1); received {p.shape} and {ll.shape}"
+        )
+    if not np.all(np.isfinite(p)) or p.min(initial=0.5) < 0 or p.max(initial=0.5) > 1:
+        raise ValueError("prior must be finite probabilities in [0, 1]")
+    if np.any(np.isnan(ll)) or np.any(ll == np.inf):
+        raise ValueError("log_likelihood must not contain NaN or +inf")
+    q = np.clip(p, prob_floor, 1.0 - prob_floor)
+    log_free = np.log1p(-q)
+    excl = np.concatenate([np.zeros((q.shape[0], 1)), np.cumsum(log_free, axis=1)], axis=1)  # (c, m+1)
+    log_mass = excl.copy()
+    log_mass[:, :-1] += np.log(q)
+    logw = log_mass + ll
+    mx = logw.max(axis=1, keepdims=True)
+    if not np.all(np.isfinite(mx)):
+        raise ValueError("every column needs one hypothesis with a finite log-likelihood")
+    w = np.exp(logw - mx)
+    z = w.sum(axis=1, keepdims=True)
+    above = np.concatenate([np.zeros((q.shape[0], 1)), np.cumsum(w[:, :-1], axis=1)[:, :-1]], axis=1)
+    post = (q * above + w[:, :-1]) / z
+    return np.clip(post, prob_floor, 1.0 - prob_floor)
+
+
+def binary_entropy(p) -> np.ndarray:
+    """Shannon entropy of Bernoulli(p) in bits, elementwise (0 at p ∈ {0, 1})."""
+    p = np.asarray(p, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h = -(p * np.log2(p) + (1 - p) * np.log2(1 - p))
+    return np.where((p <= 0) | (p >= 1), 0.0, h)
+
+
+def normalised_entropy(p) -> float:
+    """Normalised Shannon entropy of an occupancy grid: mean cell entropy in bits, in [0, 1].
+
+    1 for the uniform prior (every cell 0.5), 0 for a grid that is certain everywhere. The paper
+    stops exploring below 1 % (kaboli-ral §III-B).
+    """
+    p = np.asarray(p, dtype=float)
+    if p.size == 0:
+        raise ValueError("p must not be empty")
+    if not np.all(np.isfinite(p)) or p.min() < 0 or p.max() > 1:
+        raise ValueError("p must contain finite probabilities in [0, 1]")
+    return float(binary_entropy(p).mean())
+
+
+class OccupancyGrid:
+    """Occupancy probability grid over the workspace with the first-hit proximity filter (Eq. 1).
+
+    Parameters
+    ----------
+    config : PretouchConfig, optional
+        Workspace, grid and prior (paper defaults).
+
+    Attributes
+    ----------
+    p : ndarray of shape (nx, ny, nz)
+        Occupancy probabilities; index ``[:, :, 0]`` is the bottom layer (on the table), ``nz − 1``
+        the top layer, just below the skin.
+    n_updates : int
+        Number of :meth:`update` calls.
+    """
+
+    def __init__(self, config: PretouchConfig | None = None) -> None:
+        self.config = config if config is not None else PretouchConfig()
+        if not isinstance(self.config, PretouchConfig):
+            raise TypeError(f"config must be a PretouchConfig; received {type(self.config).__name__}")
+        c = self.config
+        self.shape = tuple(int(n) for n in c.grid_shape)
+        self.cell_size = c.cell_size
+        self.origin = c.origin_array
+        nz = self.shape[2]
+        dz = self.cell_size[2]
+        s = (np.arange(c.depth_samples) + 0.5) / c.depth_samples
+        depths = (np.arange(nz)[:, None] + s[None, :]) * dz  # (nz, S), from the top
+        self._mu, self._sd = proximity_mean_std(depths, c.beyond_table)
+        self._mu_free, self._sd_free = proximity_mean_std(np.array([c.workspace_size[2]]), c.beyond_table)
+        self.reset()
+
+    def reset(self) -> None:
+        """Back to the uniform prior."""
+        self.p = np.full(self.shape, float(self.config.prior))
+        self._h = binary_entropy(self.p)
+        self._h_sum = float(self._h.sum())
+        self.n_updates = 0
+
+    def copy(self) -> "OccupancyGrid":
+        """An independent copy (same config)."""
+        g = OccupancyGrid.__new__(OccupancyGrid)
+        g.__dict__.update(self.__dict__)
+        g.p = self.p.copy()
+        g._h = self._h.copy()
+        return g
+
+    # ------------------------------------------------------------------ geometry
+    def columns_of(self, sensor_xy) -> np.ndarray:
+        """Column indices (i, j) below sensors at x-y positions ``sensor_xy`` (n, 2), m → (n, 2) ints."""
+        xy = np.asarray(sensor_xy, dtype=float)
+        if xy.ndim != 2 or xy.shape[1] != 2:
+            raise ValueError(f"sensor_xy must have shape (n, 2), metres; received shape {xy.shape}")
+        if not np.all(np.isfinite(xy)):
+            raise ValueError("sensor_xy must be finite; received NaN or inf")
+        rel = (xy - self.origin[:2]) / self.cell_size[:2]
+        n = np.asarray(self.shape[:2])
+        if np.any(rel < -1e-9) or np.any(rel > n + 1e-9):
+            raise ValueError(
+                "sensor_xy must lie above the workspace (x in [{:.3g}, {:.3g}] m, y in [{:.3g}, {:.3g}] m)".format(
+                    self.origin[0], self.origin[0] + self.config.workspace_size[0],
+                    self.origin[1], self.origin[1] + self.config.workspace_size[1])
+            )
+        return np.clip(np.floor(rel).astype(int), 0, n - 1)
+
+    def cell_centres(self) -> np.ndarray:
+        """World coordinates of every cell centre, shape (nx, ny, nz, 3), m."""
+        idx = np.stack(np.meshgrid(*[np.arange(n) for n in self.shape], indexing="ij"), axis=-1)
+        return self.origin + (idx + 0.5) * self.cell_size
+
+    # ------------------------------------------------------------------ likelihood
+    def hypothesis_log_likelihood(self, readings) -> np.ndarray:
+        """log p(z | first hit in cell k), k = 0 … nz−1 from the top, and log p(z | free) last.
+
+        Parameters
+        ----------
+        readings : ndarray of shape (n,)
+            Normalised readings in [0, 1].
+
+        Returns
+        -------
+        ndarray of shape (n, nz + 1)
+        """
+        z = check_readings(readings)
+        r = (z[:, None, None] - self._mu[None]) / self._sd[None]
+        dens = np.exp(-0.5 * r * r) / self._sd[None]  # (n, nz, S)
+        ll_hit = np.log(np.maximum(dens.mean(axis=2), 1e-300)) - _LOG_SQRT_2PI
+        rf = (z[:, None] - self._mu_free[None]) / self._sd_free[None]
+        ll_free = -0.5 * rf * rf - np.log(self._sd_free)[None] - _LOG_SQRT_2PI
+        return np.concatenate([ll_hit, ll_free], axis=1)
+
+    # ------------------------------------------------------------------ update
+    def update(self, sensor_xy, readings) -> np.ndarray:
+        """Fuse one set of simultaneous readings (kaboli-ral Eq. 1) into the grid, in place.
+
+        Parameters
+        ----------
+        sensor_xy : ndarray of shape (n, 2)
+            x-y positions of the sensors, m (above the workspace).
+        readings : ndarray of shape (n,)
+            Their normalised proximity readings in [0, 1].
+
+        Returns
+        -------
+        ndarray of shape (u, 2)
+            The distinct columns updated.
+        """
+        z = check_readings(readings)
+        ij = self.columns_of(sensor_xy)
+        if ij.shape[0] != z.shape[0]:
+            raise ValueError(f"sensor_xy and readings must have the same length; received {ij.shape[0]} and {z.shape[0]}")
+        if z.size == 0:
+            return ij
+        flat = ij[:, 0] * self.shape[1] + ij[:, 1]
+        uniq, inv = np.unique(flat, return_inverse=True)
+        ll = np.zeros((uniq.size, self.shape[2] + 1))
+        np.add.at(ll, inv, self.hypothesis_log_likelihood(z))  # independent sensors: Eq. 1
+        ui, uj = np.divmod(uniq, self.shape[1])
+        col_top_down = self.p[ui, uj, ::-1]  # (u, nz), cell 0 nearest the skin
+        post = column_posterior(col_top_down, ll, self.config.prob_floor)[:, ::-1]
+        self.p[ui, uj, :] = post
+        h_new = binary_entropy(post)
+        self._h_sum += float(h_new.sum() - self._h[ui, uj, :].sum())
+        self._h[ui, uj, :] = h_new
+        self.n_updates += 1
+        return np.stack([ui, uj], axis=1)
+
+    # ------------------------------------------------------------------ summaries
+    def entropy(self) -> float:
+        """Normalised Shannon entropy of the grid in [0, 1] (mean cell entropy, bits)."""
+        return max(0.0, self._h_sum / self.p.size)
+
+    def column_occupancy(self) -> np.ndarray:
+        """Probability that each column holds any object, ``1 − ∏_k (1 − p_k)``; shape (nx, ny)."""
+        return -np.expm1(np.log1p(-self.p).sum(axis=2))

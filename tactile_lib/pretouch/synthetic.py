@@ -1,0 +1,118 @@
+"""A synthetic workspace of boxes on a table, read by the skin's proximity model — pure numpy.
+
+It stands in for the pybullet scene (``tactile_lib.sim.pretouch_scene``) in tests and quick
+experiments, and is the template for plugging in a real skin: :func:`explore` only needs a
+``read_sensors(sensor_xy) -> readings`` callable.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..runtime import check_rng
+from .clustering import Box
+from .config import PretouchConfig
+from .grid import proximity_mean_std
+
+__all__ = ["random_layout", "SyntheticWorkspace", "points_in_boxes"]
+
+
+def points_in_boxes(xy, boxes) -> np.ndarray:
+    """Which boxes' footprints contain each point: bool array of shape (n_points, n_boxes)."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    if not boxes:
+        return np.zeros((xy.shape[0], 0), dtype=bool)
+    c = np.array([b.centre[:2] for b in boxes])
+    h = np.array([b.size[:2] for b in boxes]) / 2
+    yaw = np.array([b.yaw for b in boxes])
+    d = xy[:, None, :] - c[None]
+    cu, su = np.cos(yaw), np.sin(yaw)
+    a = d[..., 0] * cu + d[..., 1] * su
+    b = -d[..., 0] * su + d[..., 1] * cu
+    return (np.abs(a) <= h[:, 0]) & (np.abs(b) <= h[:, 1])
+
+
+def random_layout(sizes, config: PretouchConfig | None = None, *, rng=None, min_gap: float = 0.05,
+                  margin: float = 0.0, max_tries: int = 20000) -> list[Box]:
+    """Random poses for boxes resting on the table, inside the workspace, not closer than ``min_gap``.
+
+    Parameters
+    ----------
+    sizes : array of shape (n, 3)
+        Length, width, height of each object, m.
+    min_gap : float
+        Minimum distance between the objects' bounding circles, m.
+    margin : float
+        Minimum distance of every footprint from the workspace border, m (0: objects may touch it).
+
+    Returns
+    -------
+    list of Box
+        Ground-truth boxes (z-centre at half the height above the table).
+    """
+    config = config if config is not None else PretouchConfig()
+    s = np.asarray(sizes, dtype=float)
+    if s.ndim != 2 or s.shape[1] != 3 or not np.all(np.isfinite(s)) or np.any(s <= 0):
+        raise ValueError(f"sizes must have shape (n, 3) with positive entries (m); received shape {s.shape}")
+    if np.any(s[:, 2] > config.workspace_size[2]):
+        raise ValueError("every object must fit under the skin: height <= workspace height")
+    g = check_rng(rng)
+    L, W = config.workspace_size[:2]
+    o = config.origin_array
+    placed: list[Box] = []
+    radii: list[float] = []
+    for k in range(s.shape[0]):
+        r = 0.5 * float(np.hypot(s[k, 0], s[k, 1]))
+        for _ in range(max_tries):
+            yaw = float(g.uniform(-np.pi / 2, np.pi / 2))
+            ex = 0.5 * (abs(np.cos(yaw)) * s[k, 0] + abs(np.sin(yaw)) * s[k, 1]) + margin
+            ey = 0.5 * (abs(np.sin(yaw)) * s[k, 0] + abs(np.cos(yaw)) * s[k, 1]) + margin
+            if 2 * ex > L or 2 * ey > W:
+                continue
+            x = float(g.uniform(o[0] + ex, o[0] + L - ex))
+            y = float(g.uniform(o[1] + ey, o[1] + W - ey))
+            if all(np.hypot(x - b.centre[0], y - b.centre[1]) >= r + rb + min_gap for b, rb in zip(placed, radii)):
+                placed.append(Box((x, y, float(o[2] + s[k, 2] / 2)), tuple(float(v) for v in s[k]), yaw))
+                radii.append(r)
+                break
+        else:
+            raise ValueError(f"could not place object {k} after {max_tries} tries; lower min_gap or use fewer objects")
+    return placed
+
+
+class SyntheticWorkspace:
+    """Boxes on a table below the skin; readings from the paper's proximity Gaussians.
+
+    Parameters
+    ----------
+    boxes : list of Box
+        Ground truth (resting on the table at ``config.origin[2]``).
+    config : PretouchConfig, optional
+    rng : None, int or Generator
+        Reading noise.
+    noise : bool
+        False gives the noise-free mean reading.
+    """
+
+    def __init__(self, boxes, config: PretouchConfig | None = None, *, rng=None, noise: bool = True) -> None:
+        self.boxes = list(boxes)
+        if not all(isinstance(b, Box) for b in self.boxes):
+            raise TypeError("boxes must be a sequence of Box")
+        self.config = config if config is not None else PretouchConfig()
+        self.rng = check_rng(rng)
+        self.noise = bool(noise)
+        self._tops = np.array([b.centre[2] + b.size[2] / 2 for b in self.boxes])
+
+    def distances(self, sensor_xy) -> np.ndarray:
+        """Straight-down distance from each sensor (at the workspace top) to the first surface, m."""
+        inside = points_in_boxes(sensor_xy, self.boxes)
+        top = np.where(inside, self._tops[None, :] if self.boxes else 0.0, self.config.origin[2]).max(
+            axis=1, initial=self.config.origin[2])
+        return np.maximum(self.config.sensor_height - top, 0.0)
+
+    def __call__(self, sensor_xy) -> np.ndarray:
+        """Readings in [0, 1] for sensors at ``sensor_xy`` (n, 2), m."""
+        mu, sd = proximity_mean_std(self.distances(sensor_xy), self.config.beyond_table)
+        if not self.noise:
+            return np.clip(mu, 0.0, 1.0)
+        return np.clip(mu + sd * self.rng.standard_normal(mu.shape), 0.0, 1.0)

@@ -1,0 +1,97 @@
+"""Localisation: thresholding, 26-connected clusters, k-means boxes, scoring."""
+
+import numpy as np
+import pytest
+
+from tactile_lib.pretouch import (Box, PretouchConfig, SyntheticWorkspace, box_iou, explore,
+                                  localise_objects, random_layout, score_localisation,
+                                  threshold_clusters)
+
+CFG = PretouchConfig()
+
+
+def sweep_map(boxes, moves=None, cfg=CFG, seed=0):
+    """A full uniform sweep (every column sensed once or twice)."""
+    n = moves if moves is not None else 2 * cfg.grid_shape[0] * cfg.grid_shape[1] - 3
+    return explore(SyntheticWorkspace(boxes, cfg, rng=seed), "uniform", cfg, max_moves=n).probabilities
+
+
+def test_empty_workspace_gives_zero_objects():
+    p = sweep_map([], moves=300)
+    assert localise_objects(p, CFG) == []
+    s = score_localisation([], [], CFG)
+    assert s["n_detected"] == 0 and s["all_found"] and s["mean_iou"] == 1.0
+
+
+def test_single_cells_are_dropped_and_diagonal_cells_connect():
+    p = np.full(CFG.grid_shape, 0.5)
+    p[3, 3, 9] = 0.99  # isolated cell: noise
+    p[10, 10, 9] = p[11, 11, 8] = 0.99  # 26-connected pair
+    labels, k = threshold_clusters(p, CFG)
+    assert k == 1 and labels[3, 3, 9] == 0 and labels[10, 10, 9] == labels[11, 11, 8] == 1
+
+
+def test_one_object_centroid_within_a_cell():
+    truth = [Box((0.47, 0.31, 0.035), (0.16, 0.11, 0.07), yaw=0.4)]
+    det = localise_objects(sweep_map(truth), CFG)
+    assert len(det) == 1
+    err = np.abs(np.asarray(det[0].centre) - np.asarray(truth[0].centre))
+    assert np.all(err[:2] <= CFG.cell_size[:2])
+    s = score_localisation(det, truth, CFG)
+    assert s["all_found"] and s["mean_iou"] > 0.3
+
+
+def test_object_touching_the_border_is_found():
+    truth = [Box((0.05, 0.32, 0.03), (0.10, 0.12, 0.06))]  # touches x = 0
+    det = localise_objects(sweep_map(truth), CFG)
+    assert len(det) == 1 and score_localisation(det, truth, CFG)["n_found"] == 1
+
+
+def test_two_separated_objects_are_counted_and_oriented():
+    truth = [Box((0.25, 0.30, 0.03), (0.24, 0.08, 0.06), yaw=0.0),
+             Box((0.80, 0.30, 0.03), (0.24, 0.08, 0.06), yaw=np.pi / 2)]
+    det = localise_objects(sweep_map(truth), CFG)
+    assert len(det) == 2
+    det = sorted(det, key=lambda b: b.centre[0])
+    assert abs(det[0].yaw) < 0.3 and abs(abs(det[1].yaw) - np.pi / 2) < 0.3
+    assert score_localisation(det, truth, CFG)["count_correct"]
+
+
+def test_box_iou_known_answers():
+    a = Box((0, 0, 0.5), (2, 2, 1))
+    assert box_iou(a, a) == pytest.approx(1.0)
+    assert box_iou(a, Box((1, 0, 0.5), (2, 2, 1))) == pytest.approx(1 / 3)
+    assert box_iou(a, Box((5, 0, 0.5), (2, 2, 1))) == 0.0
+    # a square rotated by 45° inside a bigger square
+    assert box_iou(Box((0, 0, 0.5), (4, 4, 1)), Box((0, 0, 0.5), (2, 2, 1), yaw=np.pi / 4)) == pytest.approx(0.25)
+
+
+def test_score_counts_misses_and_extra_detections():
+    truth = [Box((0.2, 0.2, 0.03), (0.1, 0.1, 0.06)), Box((0.8, 0.4, 0.03), (0.1, 0.1, 0.06))]
+    s = score_localisation([truth[0]], truth, CFG)
+    assert s["n_found"] == 1 and not s["count_correct"] and s["mean_iou"] == pytest.approx(0.5)
+    assert np.all(np.isfinite(s["errors_xy"]))
+
+
+def test_random_layout_respects_gap_and_bounds():
+    sizes = np.tile([0.12, 0.08, 0.06], (6, 1))
+    boxes = random_layout(sizes, CFG, rng=1, min_gap=0.03)
+    assert len(boxes) == 6
+    c = np.array([b.centre[:2] for b in boxes])
+    r = 0.5 * np.hypot(0.12, 0.08)
+    d = np.linalg.norm(c[:, None] - c[None], axis=2) + np.eye(6) * 9
+    assert d.min() >= 2 * r + 0.03 - 1e-12
+    assert random_layout(sizes, CFG, rng=1, min_gap=0.03) == boxes
+    with pytest.raises(ValueError, match="sizes"):
+        random_layout([[0.1, 0.1]], CFG)
+
+
+def test_bad_grid_shape_raises():
+    with pytest.raises(ValueError, match="grid's shape"):
+        localise_objects(np.full((27, 24), 0.5), CFG)
+    with pytest.raises(ValueError, match="finite"):
+        localise_objects(np.full(CFG.grid_shape, np.nan), CFG)
+    with pytest.raises(TypeError, match="Box"):
+        score_localisation([(0, 0, 0)], [], CFG)
+    with pytest.raises(ValueError, match="size"):
+        Box((0, 0, 0), (-1, 1, 1))
