@@ -183,7 +183,7 @@ signals = arrays(np.float64, st.integers(8, 64), elements=finite)
 scales = st.floats(1e-3, 1e3).flatmap(lambda a: st.sampled_from([a, -a]))
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(signals, scales)
 def test_mobility_complexity_correlation_are_scale_invariant(s, a):
     if mobility(s) > 0 and complexity(s) > 0:
@@ -196,13 +196,13 @@ def test_mobility_complexity_correlation_are_scale_invariant(s, a):
         assert r_scaled == pytest.approx(np.sign(a) * r, rel=1e-7, abs=1e-9)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(signals, st.floats(1e-3, 1e3))
 def test_activity_scales_with_square_of_amplitude(s, a):
     assert activity(a * s) == pytest.approx(a * a * activity(s), rel=1e-9, abs=1e-12)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(signals, signals)
 def test_outputs_are_finite_and_in_range(s, v):
     n = min(len(s), len(v))
@@ -215,7 +215,7 @@ def test_outputs_are_finite_and_in_range(s, v):
         assert np.isfinite(r) and -1.0 <= r <= 1.0
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, derandomize=True)
 @given(signals, finite)
 def test_offset_invariance(s, c):
     assert activity(s + c) == pytest.approx(activity(s), rel=1e-6, abs=1e-6)

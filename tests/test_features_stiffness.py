@@ -87,7 +87,7 @@ def test_no_contact_gives_zero_and_onset_none():
     assert stiffness_feature(g, n_average=3) == 0.0
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, derandomize=True)
 @given(st.integers(0, 2**32 - 1), st.floats(0.1, 10.0))
 def test_linear_in_force_scale_and_offset_free_without_threshold(seed, gain):
     rng = np.random.default_rng(seed)

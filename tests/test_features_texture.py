@@ -94,7 +94,7 @@ def test_batched_equals_loop_and_rougher_is_more_active():
     assert np.all(tds[3:, :3].min(axis=0) > tds[:3, :3].max(axis=0))
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=25, deadline=None, derandomize=True)
 @given(st.integers(0, 2**32 - 1), st.floats(0.01, 100.0), st.floats(-20.0, 20.0))
 def test_cell_permutation_and_gain_offset(seed, gain, offset):
     rng = np.random.default_rng(seed)
