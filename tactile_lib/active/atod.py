@@ -1,0 +1,376 @@
+"""Active Touch for Object Discrimination (AT-OD), kaboli-ral §VI (Eq. 6–7).
+
+With the observation models learned by AT-LPP, the robot discriminates an object by applying
+exploratory actions a_k (pressing → stiffness, sliding → texture, static contact → thermal):
+
+* object similarity per property from the models and their training samples (Eq. 6)::
+
+      s^k_ij = 1 / N^k_ci * sum_{t in T^k_ci} p(c_j | t)
+
+* after each action the posterior is updated, p(c | z) ∝ p(z | c) p(c), starting from a uniform
+  prior; the GPC's p(c | z) stands in for the likelihood p(z | c) (they are proportional for
+  the balanced training sets AT-LPP starts from);
+* the next action minimises the expected confusion (Eq. 7)::
+
+      J_{ci,ak} = sum_{j != i} p(c_j|z) s^k_ij / sum_j p(c_j|z) s^k_ij
+      E(J_ak)   = sum_i p(c_i|z) J_{ci,ak},        a* = argmin_k E(J_ak)^{gamma_k}
+
+  with gamma_k ∝ 1 / n_k, n_k the times a_k was applied to this object. As n_k = 0 at the start,
+  this module uses gamma_k = 1 / (n_k + 1) (gamma = 1 for an unused action); since E(J) < 1,
+  a smaller gamma raises the score towards 1 and discourages repeating an action;
+* it stops when the MAP probability reaches ``target_map`` or after ``max_actions``.
+
+Baseline: ``strategy="random"`` (uniformly random actions).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from sklearn.base import BaseEstimator
+
+from ..runtime import check_rng, spawn_rngs
+from .atlpp import ATLPP, TrialOracle, _prepare, check_feature_dict, split_trials
+from .gp import OneVsAllGPC, check_features
+
+__all__ = [
+    "similarity_matrix",
+    "expected_confusion",
+    "min_confusion_action",
+    "random_action",
+    "ACTION_STRATEGIES",
+    "bayes_update",
+    "ATOD",
+    "Episode",
+    "discrimination_curves",
+]
+
+
+def similarity_matrix(model, X, y) -> np.ndarray:
+    """Object similarity s^k_ij of one property (kaboli-ral Eq. 6).
+
+    Parameters
+    ----------
+    model : fitted classifier with ``predict_proba`` and ``classes_`` (n_classes,)
+    X : ndarray (n, d), training samples of that property
+    y : ndarray (n,), their object labels; every class needs at least one sample
+
+    Returns
+    -------
+    ndarray (n_classes, n_classes)
+        Row i: the mean of p(c_j | t) over object c_i's samples; entries in [0, 1], rows sum to 1.
+    """
+    X = check_features("X", X)
+    y = np.asarray(y)
+    if y.shape != (X.shape[0],):
+        raise ValueError(f"y must have shape ({X.shape[0]},); received {y.shape}")
+    classes = np.asarray(model.classes_)
+    P = model.predict_proba(X)
+    idx = np.searchsorted(classes, y)
+    if np.any(idx >= classes.size) or np.any(classes[np.minimum(idx, classes.size - 1)] != y):
+        raise ValueError("y holds labels the model does not know")
+    counts = np.bincount(idx, minlength=classes.size)
+    if np.any(counts == 0):
+        raise ValueError(f"similarity needs a sample of every object; missing {classes[counts == 0].tolist()}")
+    S = np.zeros((classes.size, classes.size))
+    np.add.at(S, idx, P)
+    return S / counts[:, None]
+
+
+def expected_confusion(posterior, similarity) -> np.ndarray:
+    """Expected confusion E(J_ak) of each action (kaboli-ral Eq. 7).
+
+    Parameters
+    ----------
+    posterior : ndarray (n_classes,), p(c | z) summing to 1
+    similarity : ndarray (n_actions, n_classes, n_classes), s^k_ij
+
+    Returns
+    -------
+    ndarray (n_actions,) in [0, 1]; a row i with zero denominator contributes J = 0.
+    """
+    p = np.asarray(posterior, float)
+    S = np.asarray(similarity, float)
+    if S.ndim != 3 or S.shape[1:] != (p.size, p.size):
+        raise ValueError(f"similarity must have shape (n_actions, {p.size}, {p.size}); received {S.shape}")
+    den = S @ p                                   # (K, C): sum_j p_j s_ij
+    num = den - np.diagonal(S, axis1=1, axis2=2) * p[None, :]
+    J = np.divide(num, den, out=np.zeros_like(den), where=den > 0)
+    return J @ p
+
+
+def min_confusion_action(discriminator: "ATOD", candidates: np.ndarray, *, rng=None):
+    """Eq. 7 action choice: scores E(J_ak)^{gamma_k}, gamma_k = 1/(n_k + 1); the lowest wins
+    (ties: the earliest). Returns (indices (1,), scores (n_candidates,))."""
+    E = expected_confusion(discriminator.posterior_, discriminator.similarity_stack_[candidates])
+    gamma = 1.0 / (discriminator.counts_[candidates] + 1.0)
+    scores = E ** gamma
+    return np.array([int(np.argmin(scores))]), scores
+
+
+def random_action(discriminator: "ATOD", candidates: np.ndarray, *, rng):
+    """Random baseline: a uniformly random action (scores all zero)."""
+    rng = check_rng(rng)
+    return np.array([int(rng.integers(len(candidates)))]), np.zeros(len(candidates))
+
+
+#: strategy name -> action selection function.
+ACTION_STRATEGIES: dict[str, Callable] = {"confusion": min_confusion_action, "random": random_action}
+
+
+def bayes_update(prior, likelihood) -> np.ndarray:
+    """Posterior p(c | z) ∝ p(z | c) p(c), normalised (kaboli-ral §VI-A).
+
+    Parameters
+    ----------
+    prior, likelihood : ndarray (n_classes,), non-negative and finite
+
+    Raises
+    ------
+    ValueError
+        On negative / non-finite inputs, or when prior × likelihood is zero everywhere.
+    """
+    p = np.asarray(prior, float)
+    l = np.asarray(likelihood, float)
+    if p.shape != l.shape or p.ndim != 1:
+        raise ValueError(f"prior and likelihood must be 1-D of equal length; received {p.shape} and {l.shape}")
+    if not (np.all(np.isfinite(p)) and np.all(np.isfinite(l))) or np.any(p < 0) or np.any(l < 0):
+        raise ValueError("prior and likelihood must be finite and non-negative")
+    post = p * l
+    z = post.sum()
+    if z <= 0:
+        raise ValueError("prior × likelihood is zero for every object; the observation contradicts the prior")
+    return post / z
+
+
+@dataclass(frozen=True)
+class Episode:
+    """One discrimination episode.
+
+    Attributes
+    ----------
+    actions : list of str, the properties (actions) applied in order
+    posteriors : ndarray (n_actions + 1, n_classes), p(c | z) before and after every action
+    classes : ndarray (n_classes,)
+    scores : list of ndarray (n_properties,), the strategy's scores at each choice
+    """
+
+    actions: list
+    posteriors: np.ndarray
+    classes: np.ndarray
+    scores: list = field(default_factory=list)
+
+    @property
+    def map_objects(self) -> np.ndarray:
+        """MAP object after each action, shape (n_actions,)."""
+        return self.classes[np.argmax(self.posteriors[1:], axis=1)]
+
+    @property
+    def map_probabilities(self) -> np.ndarray:
+        """MAP probability after each action, shape (n_actions,)."""
+        return self.posteriors[1:].max(axis=1)
+
+
+class ATOD(BaseEstimator):
+    """Active object discriminator (kaboli-ral §VI).
+
+    Parameters
+    ----------
+    models : dict property -> fitted classifier, or None
+        Observation models learned beforehand (e.g. ``ATLPP.models_``); ``None`` fits a
+        :class:`~tactile_lib.active.gp.OneVsAllGPC` per property in :meth:`fit`.
+    strategy : {"confusion", "random"} or callable ``(discriminator, candidates, *, rng)``
+    max_actions : int, at least 1 (the paper: 5)
+    target_map : float in (0, 1] or None
+        Stop when the MAP probability reaches it (None: always ``max_actions``).
+    random_state : None, int or Generator
+
+    Attributes
+    ----------
+    properties_ : tuple of str; classes_ : ndarray (n_classes,)
+    models_ : dict property -> model
+    similarity_ : dict property -> ndarray (n_classes, n_classes), Eq. 6
+    similarity_stack_ : ndarray (n_properties, n_classes, n_classes)
+    posterior_ : ndarray (n_classes,), the current episode's p(c | z)
+    counts_ : ndarray (n_properties,) of int, n_k in the current episode
+    """
+
+    def __init__(self, models=None, strategy="confusion", max_actions=5, target_map=None, random_state=None):
+        self.models = models
+        self.strategy = strategy
+        self.max_actions = max_actions
+        self.target_map = target_map
+        self.random_state = random_state
+
+    def _strategy_fn(self):
+        if callable(self.strategy):
+            return self.strategy
+        if self.strategy not in ACTION_STRATEGIES:
+            raise ValueError(f"strategy must be one of {sorted(ACTION_STRATEGIES)} or a callable; received {self.strategy!r}")
+        return ACTION_STRATEGIES[self.strategy]
+
+    def fit(self, X, y):
+        """Compute the similarity matrices from the training samples (fit models if none given).
+
+        Parameters
+        ----------
+        X : dict property -> ndarray (n_k, d_k), training samples (AT-LPP's ``X_``)
+        y : dict property -> ndarray (n_k,), their labels (AT-LPP's ``y_``)
+
+        Returns
+        -------
+        self
+        """
+        if not isinstance(X, Mapping) or not isinstance(y, Mapping) or len(X) == 0 or set(X) != set(y):
+            raise TypeError("X and y must be non-empty dicts with the same property keys")
+        if isinstance(self.max_actions, bool) or not isinstance(self.max_actions, (int, np.integer)) or self.max_actions < 1:
+            raise ValueError(f"max_actions must be a positive integer; received {self.max_actions!r}")
+        if self.target_map is not None and not 0.0 < float(self.target_map) <= 1.0:
+            raise ValueError(f"target_map must lie in (0, 1] or be None; received {self.target_map}")
+        self._strategy_fn()
+        self.properties_ = tuple(X)
+        if self.models is None:
+            self.models_ = {k: OneVsAllGPC().fit(X[k], y[k]) for k in self.properties_}
+        else:
+            missing = [k for k in self.properties_ if k not in self.models]
+            if missing:
+                raise ValueError(f"models lacks properties {missing}")
+            self.models_ = {k: self.models[k] for k in self.properties_}
+        classes = [np.asarray(self.models_[k].classes_) for k in self.properties_]
+        for k, c in zip(self.properties_, classes):
+            if c.shape != classes[0].shape or np.any(c != classes[0]):
+                raise ValueError(f"the model of {k!r} knows other objects than that of {self.properties_[0]!r}")
+        self.classes_ = classes[0]
+        self.similarity_ = {k: similarity_matrix(self.models_[k], X[k], y[k]) for k in self.properties_}
+        self.similarity_stack_ = np.stack([self.similarity_[k] for k in self.properties_])
+        self.rng_ = check_rng(self.random_state)
+        self.reset()
+        return self
+
+    def reset(self, prior=None) -> "ATOD":
+        """Start a new episode with a uniform (or the given) prior p(c)."""
+        n = self.classes_.size
+        if prior is None:
+            self.posterior_ = np.full(n, 1.0 / n)
+        else:
+            p = np.asarray(prior, float)
+            if p.shape != (n,) or not np.all(np.isfinite(p)) or np.any(p < 0) or p.sum() <= 0:
+                raise ValueError(f"prior must be a non-negative vector of length {n} with positive sum")
+            self.posterior_ = p / p.sum()
+        self.counts_ = np.zeros(len(self.properties_), dtype=int)
+        self.n_actions_ = 0
+        return self
+
+    def query(self, available=None) -> tuple[str, np.ndarray]:
+        """Next action (property name) and the scores of all properties (NaN where unavailable)."""
+        if not hasattr(self, "posterior_"):
+            raise AttributeError("this ATOD is not fitted yet; call fit(X, y) first")
+        mask = np.ones(len(self.properties_), bool) if available is None else np.asarray(available, bool)
+        if mask.shape != (len(self.properties_),):
+            raise ValueError(f"available must have shape ({len(self.properties_)},); received {mask.shape}")
+        cand = np.flatnonzero(mask)
+        if cand.size == 0:
+            raise ValueError("no action is available")
+        idx, scores = self._strategy_fn()(self, cand, rng=self.rng_)
+        full = np.full(len(self.properties_), np.nan)
+        full[cand] = scores
+        return self.properties_[int(cand[int(np.asarray(idx).ravel()[0])])], full
+
+    def teach(self, prop: str, z) -> "ATOD":
+        """Update the posterior with observation ``z`` (d_prop,) of action ``prop``."""
+        if prop not in self.properties_:
+            raise ValueError(f"prop must be one of {self.properties_}; received {prop!r}")
+        z = check_features("z", np.atleast_2d(np.asarray(z, float)))
+        if z.shape[0] != 1:
+            raise ValueError(f"z must be one observation (d,); received shape {z.shape}")
+        lik = self.models_[prop].predict_proba(z)[0]
+        self.posterior_ = bayes_update(self.posterior_, lik)
+        self.counts_[self.properties_.index(prop)] += 1
+        self.n_actions_ += 1
+        return self
+
+    @property
+    def map_(self):
+        """The current MAP object."""
+        return self.classes_[int(np.argmax(self.posterior_))]
+
+    def done(self) -> bool:
+        """True when ``max_actions`` are spent or the MAP probability reached ``target_map``."""
+        if self.n_actions_ >= self.max_actions:
+            return True
+        return self.target_map is not None and self.posterior_.max() >= float(self.target_map)
+
+    def discriminate(self, observe: Callable[[str], np.ndarray], available: Callable[[], np.ndarray] | None = None,
+                     prior=None) -> Episode:
+        """Run one episode: query, ``observe(prop) -> z``, teach, until :meth:`done`.
+
+        Parameters
+        ----------
+        observe : callable taking a property name and returning an observation (d,)
+        available : optional callable returning a bool mask (n_properties,) of usable actions
+        """
+        self.reset(prior)
+        posts, actions, scores = [self.posterior_.copy()], [], []
+        while not self.done():
+            prop, sc = self.query(None if available is None else available())
+            self.teach(prop, observe(prop))
+            posts.append(self.posterior_.copy())
+            actions.append(prop)
+            scores.append(sc)
+        return Episode(actions, np.array(posts), self.classes_, scores)
+
+
+def discrimination_curves(features, *, n_learning_steps: int = 60, max_actions: int = 5, n_test: int = 10,
+                          strategies: Sequence[str] = ("confusion", "random"), epsilon: float = 0.1,
+                          reselect_every: int = 10, transformers=None, rng=None, repetition: int = 0,
+                          labels=None, return_models: bool = False):
+    """One repetition of the Fig. 8d study.
+
+    The robot first learns with AT-LPP (``n_learning_steps`` samples after one per object and
+    property, from the training pool), then discriminates every object once per strategy with
+    ``max_actions`` actions, each action answered by an unused *held-out* trial of that object.
+
+    Returns
+    -------
+    list of dict rows: strategy, object, n_actions, action, correct, map_probability,
+    true_probability (and, with ``return_models``, a tuple (rows, learner, discriminator)).
+    """
+    features = check_feature_dict(features)
+    props = tuple(features)
+    n_obj = features[props[0]].shape[0]
+    n_trials = min(a.shape[1] for a in features.values())
+    if max_actions > n_test * len(props):
+        raise ValueError(f"max_actions={max_actions} needs more held-out trials than n_test={n_test} per action")
+    labels = np.arange(n_obj) if labels is None else np.asarray(labels)
+    g_split, g_learn, *g_strat = spawn_rngs(rng, 2 + len(strategies))
+    train, test = split_trials(n_obj, n_trials, n_test, g_split)
+    data = _prepare(features, train, test, transformers)
+    init_pick = train[np.arange(n_obj), g_split.integers(train.shape[1], size=n_obj)]
+    pool = np.stack([np.setdiff1d(train[c], [init_pick[c]]) for c in range(n_obj)])
+    learner = ATLPP(epsilon=epsilon, reselect_every=reselect_every, random_state=g_learn).fit(
+        {k: data[k][np.arange(n_obj), init_pick] for k in props}, {k: labels.copy() for k in props})
+    oracle = TrialOracle(data, pool, rng=g_learn)
+    for _ in range(n_learning_steps):
+        avail = oracle.available()
+        if not avail.any():
+            break
+        q = learner.query(available=avail)
+        learner.teach(q.object, q.property, oracle.draw(q.object_index, q.property))
+    rows = []
+    disc = None
+    for name, g in zip(strategies, g_strat):
+        disc = ATOD(models=learner.models_, strategy=name, max_actions=max_actions, random_state=g).fit(learner.X_, learner.y_)
+        for c in range(n_obj):
+            test_oracle = TrialOracle(data, test, rng=g)
+            ep = disc.discriminate(lambda prop: test_oracle.draw(c, prop),
+                                   available=lambda: test_oracle.available()[c])
+            ci = int(np.searchsorted(ep.classes, labels[c]))
+            for t, (a, post) in enumerate(zip(ep.actions, ep.posteriors[1:]), start=1):
+                rows.append(dict(strategy=name, object=labels[c], n_actions=t, action=a,
+                                 correct=bool(ep.classes[np.argmax(post)] == labels[c]),
+                                 map_probability=float(post.max()), true_probability=float(post[ci])))
+    if return_models:
+        return rows, learner, disc
+    return rows

@@ -1,0 +1,306 @@
+"""One-vs-all Gaussian-process classifiers: the observation models p(c | x) of AT-LPP and AT-OD.
+
+kaboli-ral §V-A: "the one versus all (OVA) Gaussian Process Classifier (GPC) is employed to
+construct observation models of objects ... we used RBF as the covariance function and its
+hyper-parameters are selected through cross-validation."
+
+:class:`OneVsAllGPC` is a vectorised re-implementation of scikit-learn's
+``GaussianProcessClassifier(multi_class="one_vs_rest")`` (binary Laplace approximation, GPML
+Algorithms 3.1/3.2, the Williams–Barber error-function approximation of the predictive
+integral, one-vs-rest probabilities normalised to sum to one). With the same fixed kernel it
+returns the same probabilities as scikit-learn (``tests/test_active_gp.py`` checks this to
+1e-8), several times faster, because
+
+* the kernel matrix is computed once and shared by the one-vs-all problems, and the Newton
+  iterations of all classes run as one batched Cholesky;
+* hyperparameters are chosen once (kernel amplitude and RBF length scale, shared by the classes)
+  by maximising the summed Laplace log marginal likelihood over a small log grid, and can be
+  passed back in (``amplitude=``, ``length_scale=``) so an active learner refits with fixed
+  hyperparameters between re-selections ("reuse hyperparameters").
+
+scikit-learn optimises each binary problem's hyperparameters separately with L-BFGS; the
+shared grid choice is this workbook's cheaper stand-in for the paper's cross-validation.
+
+The kernel is ``k(x, x') = amplitude * exp(-|x - x'|^2 / (2 length_scale^2))``, i.e.
+``ConstantKernel(amplitude) * RBF(length_scale)`` in scikit-learn, on features standardised with
+the training mean and standard deviation (``standardize=True``; a feature with zero spread is
+divided by 1, so a constant feature contributes nothing).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import cho_solve
+from scipy.special import erf, expit
+from sklearn.base import BaseEstimator, ClassifierMixin
+
+__all__ = ["OneVsAllGPC", "shannon_entropy", "check_features", "DEFAULT_AMPLITUDE_GRID",
+           "DEFAULT_LENGTH_SCALE_FACTORS"]
+
+# Williams & Barber's approximation of the logistic sigmoid by five error functions (as in
+# scikit-learn's _gpc.py, which reproduces GPML).
+_LAMBDAS = np.array([0.41, 0.4, 0.37, 0.44, 0.39])[:, None, None]
+_COEFS = np.array([-1854.8214151, 3516.89893646, 221.29346712, 128.12323805, -2010.49422654])[:, None, None]
+
+#: kernel amplitudes (latent variances) searched when none is given.
+DEFAULT_AMPLITUDE_GRID: tuple[float, ...] = (1.0, 4.0, 16.0, 64.0)
+#: RBF length scales searched, in units of sqrt(n_features) standardised units.
+DEFAULT_LENGTH_SCALE_FACTORS: tuple[float, ...] = (0.35, 0.7, 1.4, 2.8)
+#: hyperparameters used when there are too few samples to select them (see ``min_per_class``).
+FALLBACK_AMPLITUDE: float = 16.0
+
+
+def check_features(name: str, X, *, n_features: int | None = None) -> np.ndarray:
+    """Validate a feature matrix: 2-D, finite, float.
+
+    Raises
+    ------
+    ValueError
+        Naming ``name`` when ``X`` is not 2-D, is empty, has the wrong number of columns or
+        holds NaN / inf.
+    """
+    a = np.asarray(X, dtype=float)
+    if a.ndim != 2 or a.shape[0] == 0 or a.shape[1] == 0:
+        raise ValueError(f"{name} must have shape (n_samples, n_features) with n >= 1; received shape {np.shape(X)}")
+    if n_features is not None and a.shape[1] != n_features:
+        raise ValueError(f"{name} must have {n_features} features (as in fit); received {a.shape[1]}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} contains NaN or inf; clean or impute the features first")
+    return a
+
+
+def shannon_entropy(proba, axis: int = -1) -> np.ndarray:
+    """Shannon entropy ``H = -sum_c p_c log p_c`` in nats (``0 log 0 = 0``).
+
+    Parameters
+    ----------
+    proba : ndarray, probabilities along ``axis`` (e.g. shape (n_samples, n_classes))
+
+    Returns
+    -------
+    ndarray with ``axis`` removed. kaboli-ral §V-B1 (the entropy inside Eq. 4).
+    """
+    p = np.asarray(proba, dtype=float)
+    if not np.all(np.isfinite(p)) or np.any(p < 0):
+        raise ValueError("proba must be finite and non-negative")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        terms = np.where(p > 0, p * np.log(np.where(p > 0, p, 1.0)), 0.0)
+    return -terms.sum(axis=axis)
+
+
+def _sqdist(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    d = (A * A).sum(1)[:, None] + (B * B).sum(1)[None, :] - 2.0 * A @ B.T
+    return np.maximum(d, 0.0)
+
+
+def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int):
+    """Batched GPML Algorithm 3.1 for the binary problems in ``Y`` (shape (B, n), 0/1) sharing ``K``.
+
+    Returns the log marginal likelihoods (B,) and the temporaries pi (B, n), W_sr (B, n),
+    L (B, n, n) of the last Newton iteration of each problem, with scikit-learn's stopping rule
+    (stop when the log marginal likelihood increases by less than 1e-10).
+    """
+    B, n = Y.shape
+    f = np.zeros((B, n))
+    lml_prev = np.full(B, -np.inf)
+    active = np.ones(B, dtype=bool)
+    out_pi = np.empty((B, n))
+    out_wsr = np.empty((B, n))
+    out_L = np.empty((B, n, n))
+    eye = np.eye(n)
+    sign = 2.0 * Y - 1.0
+    for _ in range(max_iter):
+        idx = np.flatnonzero(active)
+        if idx.size == 0:
+            break
+        fa, ya = f[idx], Y[idx]
+        pi = expit(fa)
+        W = pi * (1.0 - pi)
+        wsr = np.sqrt(W)
+        Bm = eye[None] + wsr[:, :, None] * K[None] * wsr[:, None, :]
+        L = np.linalg.cholesky(Bm)
+        b = W * fa + (ya - pi)
+        rhs = wsr * (b @ K)
+        sol = np.linalg.solve(Bm, rhs[:, :, None])[:, :, 0]
+        a = b - wsr * sol
+        fnew = a @ K
+        lml = (-0.5 * (a * fnew).sum(1) - np.log1p(np.exp(-sign[idx] * fnew)).sum(1)
+               - np.log(np.diagonal(L, axis1=1, axis2=2)).sum(1))
+        out_pi[idx], out_wsr[idx], out_L[idx] = pi, wsr, L
+        conv = (lml - lml_prev[idx]) < 1e-10
+        upd = idx[~conv]
+        lml_prev[upd] = lml[~conv]
+        f[idx] = fnew
+        active[idx[conv]] = False
+    return lml_prev, out_pi, out_wsr, out_L
+
+
+class OneVsAllGPC(ClassifierMixin, BaseEstimator):
+    """One-vs-all Laplace Gaussian-process classifier with an RBF kernel (kaboli-ral §V-A).
+
+    Parameters
+    ----------
+    amplitude : float or None
+        Kernel amplitude (latent-function variance, dimensionless). ``None`` (with
+        ``length_scale=None``) selects it on ``amplitude_grid``.
+    length_scale : float or None
+        RBF length scale in standardised feature units. Give both or neither.
+    amplitude_grid : sequence of float or None
+        Amplitudes searched (default :data:`DEFAULT_AMPLITUDE_GRID`).
+    length_scale_grid : sequence of float or None
+        Length scales searched; default ``sqrt(n_features) *`` :data:`DEFAULT_LENGTH_SCALE_FACTORS`.
+    standardize : bool
+        Standardise features with the training mean and standard deviation (zero spread → 1).
+    max_iter : int
+        Newton iterations for the Laplace mode (scikit-learn's ``max_iter_predict``).
+    min_per_class : float
+        Grid selection needs on average this many samples per class; with fewer (AT-LPP starts
+        from one per object) the marginal likelihood is flat and favours an uninformative model,
+        so the fallback ``amplitude = FALLBACK_AMPLITUDE``, ``length_scale = sqrt(n_features)``
+        is used instead (``selected_`` is False).
+
+    Attributes
+    ----------
+    classes_ : ndarray of shape (n_classes,)
+    amplitude_, length_scale_ : float
+        The hyperparameters used (given or selected).
+    log_marginal_likelihood_ : float
+        Sum over the one-vs-all problems of the Laplace log marginal likelihood.
+    grid_scores_ : ndarray of shape (n_amplitudes, n_length_scales) or None
+        Summed log marginal likelihood of every grid point (None when fixed or fallback).
+    selected_ : bool
+        Whether the hyperparameters were selected on the grid in this fit.
+
+    Notes
+    -----
+    Degenerate inputs: fewer than two classes raise ``ValueError`` (as scikit-learn); one sample
+    per class is legal (the model then interpolates the few samples); constant features give an
+    input-independent model (every row of ``predict_proba`` equal); NaN / inf raise ``ValueError``.
+    With two classes, as in scikit-learn, a single binary problem is solved.
+    """
+
+    def __init__(self, amplitude=None, length_scale=None, amplitude_grid=None, length_scale_grid=None,
+                 standardize=True, max_iter=100, min_per_class=3.0):
+        self.amplitude = amplitude
+        self.length_scale = length_scale
+        self.amplitude_grid = amplitude_grid
+        self.length_scale_grid = length_scale_grid
+        self.standardize = standardize
+        self.max_iter = max_iter
+        self.min_per_class = min_per_class
+
+    # ------------------------------------------------------------------ fit
+    def fit(self, X, y):
+        """Fit the one-vs-all models.
+
+        Parameters
+        ----------
+        X : ndarray of shape (n_samples, n_features)
+        y : ndarray of shape (n_samples,), class labels (at least two distinct)
+
+        Returns
+        -------
+        self
+        """
+        X = check_features("X", X)
+        y = np.asarray(y)
+        if y.ndim != 1 or y.shape[0] != X.shape[0]:
+            raise ValueError(f"y must have shape ({X.shape[0]},); received {y.shape}")
+        classes, y_idx = np.unique(y, return_inverse=True)
+        if classes.size < 2:
+            raise ValueError(f"OneVsAllGPC needs at least two classes; y holds {classes.size} ({classes.tolist()})")
+        if (self.amplitude is None) != (self.length_scale is None):
+            raise ValueError("give both amplitude and length_scale, or neither (to select them on the grid)")
+        if not isinstance(self.max_iter, (int, np.integer)) or self.max_iter < 1:
+            raise ValueError(f"max_iter must be a positive integer; received {self.max_iter!r}")
+        self.classes_ = classes
+        self.n_features_in_ = X.shape[1]
+        if self.standardize:
+            self.mean_ = X.mean(0)
+            sd = X.std(0)
+            self.scale_ = np.where(sd > 0, sd, 1.0)
+        else:
+            self.mean_ = np.zeros(X.shape[1])
+            self.scale_ = np.ones(X.shape[1])
+        Xs = (X - self.mean_) / self.scale_
+        self.X_train_ = Xs
+        if classes.size == 2:
+            Y = (y_idx == 1).astype(float)[None, :]
+        else:
+            Y = (y_idx[None, :] == np.arange(classes.size)[:, None]).astype(float)
+        self.Y_train_ = Y
+        D = _sqdist(Xs, Xs)
+        if self.amplitude is not None:
+            amp, ls = float(self.amplitude), float(self.length_scale)
+            if not (np.isfinite(amp) and amp > 0 and np.isfinite(ls) and ls > 0):
+                raise ValueError(f"amplitude and length_scale must be positive; received {self.amplitude}, {self.length_scale}")
+            self.grid_scores_ = None
+            self.selected_ = False
+        elif X.shape[0] < float(self.min_per_class) * classes.size:
+            amp, ls = FALLBACK_AMPLITUDE, float(np.sqrt(X.shape[1]))
+            self.grid_scores_ = None
+            self.selected_ = False
+        else:
+            amps = np.asarray(self.amplitude_grid if self.amplitude_grid is not None else DEFAULT_AMPLITUDE_GRID, float)
+            lss = (np.asarray(self.length_scale_grid, float) if self.length_scale_grid is not None
+                   else np.sqrt(X.shape[1]) * np.asarray(DEFAULT_LENGTH_SCALE_FACTORS))
+            if amps.ndim != 1 or lss.ndim != 1 or amps.size == 0 or lss.size == 0 or np.any(amps <= 0) or np.any(lss <= 0):
+                raise ValueError("amplitude_grid and length_scale_grid must be non-empty 1-D sequences of positive values")
+            scores = np.empty((amps.size, lss.size))
+            for j, ls in enumerate(lss):
+                E = np.exp(-D / (2.0 * ls * ls))
+                for i, amp in enumerate(amps):
+                    scores[i, j] = _laplace_modes(amp * E, Y, int(self.max_iter))[0].sum()
+            i, j = np.unravel_index(np.argmax(scores), scores.shape)
+            amp, ls = float(amps[i]), float(lss[j])
+            self.grid_scores_ = scores
+            self.selected_ = True
+        self.amplitude_, self.length_scale_ = amp, ls
+        K = amp * np.exp(-D / (2.0 * ls * ls))
+        lml, self.pi_, self.W_sr_, self.L_ = _laplace_modes(K, Y, int(self.max_iter))
+        # Predictive variance (GPML Alg. 3.2 lines 5-6) as k** - k*^T M k*, with
+        # M = W^1/2 B^-1 W^1/2 precomputed once per problem (B = L L^T).
+        n = Xs.shape[0]
+        eye = np.eye(n)
+        Binv = np.stack([cho_solve((L, True), eye, check_finite=False) for L in self.L_])
+        self.M_ = self.W_sr_[:, :, None] * Binv * self.W_sr_[:, None, :]
+        self.log_marginal_likelihoods_ = lml
+        self.log_marginal_likelihood_ = float(lml.sum())
+        return self
+
+    # ------------------------------------------------------------------ predict
+    def _check_fitted(self):
+        if not hasattr(self, "L_"):
+            raise AttributeError("this OneVsAllGPC is not fitted yet; call fit(X, y) first")
+
+    def latent_mean_and_variance(self, X):
+        """Latent mean and variance of each one-vs-all problem, each of shape (n_problems, n_samples)."""
+        self._check_fitted()
+        X = check_features("X", X, n_features=self.n_features_in_)
+        Xs = (X - self.mean_) / self.scale_
+        Ks = self.amplitude_ * np.exp(-_sqdist(self.X_train_, Xs) / (2.0 * self.length_scale_ ** 2))
+        mean = (self.Y_train_ - self.pi_) @ Ks
+        var = self.amplitude_ - np.einsum("im,bim->bm", Ks, self.M_ @ Ks)
+        return mean, np.maximum(var, 1e-15)
+
+    def predict_proba(self, X):
+        """Class probabilities p(c | x), shape (n_samples, n_classes), rows summing to 1.
+
+        Parameters
+        ----------
+        X : ndarray of shape (n_samples, n_features)
+        """
+        mean, var = self.latent_mean_and_variance(X)
+        alpha = 1.0 / (2.0 * var)
+        gamma = _LAMBDAS * mean[None]
+        integrals = (np.sqrt(np.pi / alpha)[None] * erf(gamma * np.sqrt(alpha[None] / (alpha[None] + _LAMBDAS ** 2)))
+                     / (2.0 * np.sqrt(var * 2.0 * np.pi))[None])
+        pstar = (_COEFS * integrals).sum(0) + 0.5 * _COEFS.sum()
+        if self.classes_.size == 2:
+            return np.column_stack([1.0 - pstar[0], pstar[0]])
+        P = pstar.T
+        return P / P.sum(1, keepdims=True)
+
+    def predict(self, X):
+        """Most probable class for each row of ``X``, shape (n_samples,)."""
+        return self.classes_[np.argmax(self.predict_proba(X), axis=1)]
