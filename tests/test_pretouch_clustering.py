@@ -77,10 +77,13 @@ def test_random_layout_respects_gap_and_bounds():
     sizes = np.tile([0.12, 0.08, 0.06], (6, 1))
     boxes = random_layout(sizes, CFG, rng=1, min_gap=0.03)
     assert len(boxes) == 6
-    c = np.array([b.centre[:2] for b in boxes])
-    r = 0.5 * np.hypot(0.12, 0.08)
-    d = np.linalg.norm(c[:, None] - c[None], axis=2) + np.eye(6) * 9
-    assert d.min() >= 2 * r + 0.03 - 1e-12
+    from tactile_lib.pretouch.synthetic import points_in_boxes
+    # footprints grown by half the gap do not overlap: no dense sample point lies in two of them
+    grown = [Box(b.centre, (b.size[0] + 0.03, b.size[1] + 0.03, b.size[2]), b.yaw) for b in boxes]
+    xx, yy = np.meshgrid(np.linspace(0, 1.1, 400), np.linspace(0, 0.64, 240))
+    inside = points_in_boxes(np.column_stack([xx.ravel(), yy.ravel()]), grown)
+    assert inside.sum(axis=1).max() == 1
+    assert np.all(points_in_boxes(np.array([b.centre[:2] for b in boxes]), boxes).diagonal())
     assert random_layout(sizes, CFG, rng=1, min_gap=0.03) == boxes
     with pytest.raises(ValueError, match="sizes"):
         random_layout([[0.1, 0.1]], CFG)

@@ -32,16 +32,33 @@ def points_in_boxes(xy, boxes) -> np.ndarray:
     return (np.abs(a) <= h[:, 0]) & (np.abs(b) <= h[:, 1])
 
 
+def _rects_overlap(c1, h1, yaw1, c2, h2, yaw2) -> bool:
+    """Separating-axis test for two rotated rectangles (centres, half sizes, yaws)."""
+    axes = []
+    for yaw in (yaw1, yaw2):
+        axes += [np.array([np.cos(yaw), np.sin(yaw)]), np.array([-np.sin(yaw), np.cos(yaw)])]
+    d = np.asarray(c2) - np.asarray(c1)
+
+    def radius(h, yaw, ax):
+        u = np.array([np.cos(yaw), np.sin(yaw)])
+        v = np.array([-u[1], u[0]])
+        return h[0] * abs(u @ ax) + h[1] * abs(v @ ax)
+
+    return all(abs(d @ ax) < radius(h1, yaw1, ax) + radius(h2, yaw2, ax) for ax in axes)
+
+
 def random_layout(sizes, config: PretouchConfig | None = None, *, rng=None, min_gap: float = 0.05,
                   margin: float = 0.0, max_tries: int = 20000) -> list[Box]:
-    """Random poses for boxes resting on the table, inside the workspace, not closer than ``min_gap``.
+    """Random poses for boxes resting on the table, inside the workspace, footprints ``min_gap`` apart.
+
+    Larger footprints are placed first (rejection sampling); the result is in the input order.
 
     Parameters
     ----------
     sizes : array of shape (n, 3)
         Length, width, height of each object, m.
     min_gap : float
-        Minimum distance between the objects' bounding circles, m.
+        Minimum clearance between footprints (rectangles grown by ``min_gap / 2`` must not overlap), m.
     margin : float
         Minimum distance of every footprint from the workspace border, m (0: objects may touch it).
 
@@ -56,13 +73,14 @@ def random_layout(sizes, config: PretouchConfig | None = None, *, rng=None, min_
         raise ValueError(f"sizes must have shape (n, 3) with positive entries (m); received shape {s.shape}")
     if np.any(s[:, 2] > config.workspace_size[2]):
         raise ValueError("every object must fit under the skin: height <= workspace height")
+    if not (np.isfinite(min_gap) and min_gap >= 0 and np.isfinite(margin) and margin >= 0):
+        raise ValueError(f"min_gap and margin must be finite and >= 0 m; received {min_gap}, {margin}")
     g = check_rng(rng)
     L, W = config.workspace_size[:2]
     o = config.origin_array
-    placed: list[Box] = []
-    radii: list[float] = []
-    for k in range(s.shape[0]):
-        r = 0.5 * float(np.hypot(s[k, 0], s[k, 1]))
+    placed: dict[int, Box] = {}
+    for k in np.argsort(-s[:, 0] * s[:, 1], kind="stable"):
+        h = s[k, :2] / 2 + min_gap / 2
         for _ in range(max_tries):
             yaw = float(g.uniform(-np.pi / 2, np.pi / 2))
             ex = 0.5 * (abs(np.cos(yaw)) * s[k, 0] + abs(np.sin(yaw)) * s[k, 1]) + margin
@@ -71,13 +89,13 @@ def random_layout(sizes, config: PretouchConfig | None = None, *, rng=None, min_
                 continue
             x = float(g.uniform(o[0] + ex, o[0] + L - ex))
             y = float(g.uniform(o[1] + ey, o[1] + W - ey))
-            if all(np.hypot(x - b.centre[0], y - b.centre[1]) >= r + rb + min_gap for b, rb in zip(placed, radii)):
-                placed.append(Box((x, y, float(o[2] + s[k, 2] / 2)), tuple(float(v) for v in s[k]), yaw))
-                radii.append(r)
+            if not any(_rects_overlap((x, y), h, yaw, b.centre[:2], np.asarray(b.size[:2]) / 2 + min_gap / 2, b.yaw)
+                       for b in placed.values()):
+                placed[int(k)] = Box((x, y, float(o[2] + s[k, 2] / 2)), tuple(float(v) for v in s[k]), yaw)
                 break
         else:
             raise ValueError(f"could not place object {k} after {max_tries} tries; lower min_gap or use fewer objects")
-    return placed
+    return [placed[k] for k in range(s.shape[0])]
 
 
 class SyntheticWorkspace:

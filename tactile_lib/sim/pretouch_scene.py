@@ -1,0 +1,229 @@
+"""The pre-touch scenario in pybullet (kaboli-ral §VII-B1, Fig. 6a): nine objects on a table, the
+skin patch held horizontal at the top of a 110 × 64 × 10 cm workspace, proximity readings from
+ray casts.
+
+Each of the 7 proximity sensors casts one ray straight down (one vectorised ``rayTestBatch`` per
+move); the distance to the first surface (an object's top or the table) goes through the skin's
+proximity model. Two sensor models are offered:
+
+* ``"extrapolated"`` (default): the paper's calibration Gaussians, linearly interpolated up to
+  5 cm (identical to :func:`tactile_lib.sim.sensors.proximity_mean_std` there), and beyond 5 cm the
+  mean continues the table's exponential decay (the sensor's range is 1–200 mm, Table I);
+* ``"sim"``: :func:`tactile_lib.sim.sensors.proximity_reading` as it is, whose reading stays at
+  the 5-cm floor (μ = 0.008) for every farther distance. From the workspace's top, an object
+  whose top lies 5 cm or more below the skin (height ≤ 5 cm) is then indistinguishable from
+  the table — four of the nine kaboli-ral objects.
+
+The filter's likelihood (``PretouchConfig.beyond_table``) is set to match the chosen model.
+
+Objects taller than ``max_object_height`` would hit the skin: box-shaped ones are laid on their
+side (the detergent bottle) and any that are still too tall are cut down to that height (the
+toolbox, the cardboard box) — a change to the catalogue made only for this scene.
+
+This module depends on :mod:`tactile_lib.pretouch` for the filter geometry and the experiment.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..pretouch import (STRATEGIES, Box, PretouchConfig, explore, localise_objects, random_layout,
+                        score_localisation)
+from ..pretouch.grid import proximity_mean_std as _extrapolated_mean_std
+from ..runtime import check_rng
+from .catalogue import KABOLI_RAL_OBJECTS, ObjectSpec, create_body, create_table
+from .sensors import proximity_reading
+from .world import World
+
+__all__ = ["PretouchSceneConfig", "PretouchScene", "fit_to_workspace", "pretouch_repetition",
+           "run_strategies"]
+
+SENSOR_MODELS = ("extrapolated", "sim")
+
+
+@dataclass(frozen=True)
+class PretouchSceneConfig:
+    """Scene parameters.
+
+    Attributes
+    ----------
+    workspace_size : (3,) tuple of float
+        L × W × H, m (paper: 110 × 64 × 10 cm). The table top is at z = 0, the skin at z = H.
+    grid_shape : (3,) tuple of int
+        Occupancy grid cells (paper: 27 × 24 × 10).
+    sensor_model : {"extrapolated", "sim"}
+        See the module docstring.
+    min_gap : float
+        Minimum distance between the objects' bounding circles, m (objects closer than about a
+        cell merge into one cluster, see the chapter's merge study).
+    margin : float
+        Minimum distance of the objects from the workspace border, m.
+    max_object_height : float
+        Objects are laid down / cut to at most this height, m (clearance under the skin).
+    """
+
+    workspace_size: tuple[float, float, float] = (1.10, 0.64, 0.10)
+    grid_shape: tuple[int, int, int] = (27, 24, 10)
+    sensor_model: str = "extrapolated"
+    min_gap: float = 0.03
+    margin: float = 0.0
+    max_object_height: float = 0.09
+
+    def __post_init__(self):
+        if self.sensor_model not in SENSOR_MODELS:
+            raise ValueError(f"sensor_model must be one of {SENSOR_MODELS}; received {self.sensor_model!r}")
+        if not (0 < self.max_object_height < self.workspace_size[2]):
+            raise ValueError(
+                f"max_object_height must be in (0, workspace height); received {self.max_object_height!r}")
+        if self.min_gap < 0 or self.margin < 0:
+            raise ValueError(f"min_gap and margin must be >= 0 m; received {self.min_gap}, {self.margin}")
+
+    def pretouch_config(self, **changes) -> PretouchConfig:
+        """The filter/planner config whose likelihood matches this scene's sensor model."""
+        beyond = "extrapolate" if self.sensor_model == "extrapolated" else "clamp"
+        return PretouchConfig(workspace_size=self.workspace_size, grid_shape=self.grid_shape,
+                              beyond_table=beyond, **changes)
+
+
+def fit_to_workspace(spec: ObjectSpec, max_height: float) -> ObjectSpec:
+    """``spec`` laid on its side (boxes) and/or cut down so that its height is at most ``max_height``, m."""
+    L, W, H = spec.size
+    if H <= max_height:
+        return spec
+    if spec.shape == "box":
+        dims = sorted((L, W, H), reverse=True)
+        L, W, H = dims[0], dims[1], dims[2]
+    return dataclasses.replace(spec, size=(float(L), float(W), float(min(H, max_height))))
+
+
+class PretouchScene:
+    """The workspace in pybullet, read through the skin's proximity model.
+
+    Parameters
+    ----------
+    config : PretouchSceneConfig, optional
+    objects : sequence of ObjectSpec
+        Defaults to the nine kaboli-ral objects.
+    rng : None, int or Generator
+        Draws the layout; reading noise comes from the generator passed to :meth:`reader`.
+
+    Attributes
+    ----------
+    specs : list of ObjectSpec
+        The objects as placed (after :func:`fit_to_workspace`).
+    truth : list of Box
+        Ground-truth bounding boxes (centre, size, yaw).
+    body_ids : list of int
+    """
+
+    def __init__(self, config: PretouchSceneConfig | None = None, objects=KABOLI_RAL_OBJECTS, rng=None) -> None:
+        self.config = config if config is not None else PretouchSceneConfig()
+        self.pretouch = self.config.pretouch_config()
+        g = check_rng(rng)
+        self.specs = [fit_to_workspace(s, self.config.max_object_height) for s in objects]
+        sizes = np.array([s.size for s in self.specs]) if self.specs else np.zeros((0, 3))
+        self.truth: list[Box] = (random_layout(sizes, self.pretouch, rng=g, min_gap=self.config.min_gap,
+                                               margin=self.config.margin) if len(self.specs) else [])
+        self.world = World(rng=g)
+        L, W, _ = self.config.workspace_size
+        self.table_id = create_table(self.world, size=(L, W, 0.02), height=0.0)
+        self.body_ids = [create_body(self.world, s, (b.centre[0], b.centre[1], 0.0), b.yaw)
+                         for s, b in zip(self.specs, self.truth)]
+
+    def distances(self, sensor_xy) -> np.ndarray:
+        """Straight-down ray-cast distance from each sensor (at the workspace top) to the first surface, m.
+
+        Parameters
+        ----------
+        sensor_xy : ndarray of shape (n, 2), m
+
+        Returns
+        -------
+        ndarray of shape (n,)
+            Rays that hit nothing (off the table) report 0.2 m, beyond the sensor's reach.
+        """
+        xy = np.asarray(sensor_xy, dtype=float)
+        if xy.ndim != 2 or xy.shape[1] != 2 or not np.all(np.isfinite(xy)):
+            raise ValueError(f"sensor_xy must be a finite (n, 2) array, m; received shape {xy.shape}")
+        top = self.pretouch.sensor_height
+        length = top + 0.1
+        frm = np.column_stack([xy, np.full(len(xy), top)])
+        to = np.column_stack([xy, np.full(len(xy), top - length)])
+        hits = self.world.call("rayTestBatch", frm.tolist(), to.tolist())
+        frac = np.array([h[2] if h[0] >= 0 else np.inf for h in hits])
+        return np.where(np.isfinite(frac), frac * length, 0.2)
+
+    def readings_from_distances(self, distances, rng) -> np.ndarray:
+        """The skin's proximity readings in [0, 1] for distances (m) under the configured model."""
+        if self.config.sensor_model == "sim":
+            return proximity_reading(distances, rng)
+        mu, sd = _extrapolated_mean_std(distances, "extrapolate")
+        return np.clip(mu + sd * check_rng(rng).standard_normal(mu.shape), 0.0, 1.0)
+
+    def reader(self, rng=None):
+        """A ``read_sensors(sensor_xy) -> readings`` callable for :func:`tactile_lib.pretouch.explore`."""
+        g = check_rng(rng)
+        return lambda xy: self.readings_from_distances(self.distances(xy), g)
+
+    def close(self) -> None:
+        self.world.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def run_strategies(rng=None, *, strategies=STRATEGIES, max_moves: int = 600, snapshot_moves=(300,),
+                   scene_config: PretouchSceneConfig | None = None) -> dict:
+    """One repetition: one random layout, every strategy explores it with its own noise stream.
+
+    Returns
+    -------
+    dict
+        ``truth`` (list of Box), ``config`` (PretouchConfig), ``specs`` and ``results``
+        (strategy → ExplorationResult with ``snapshots`` at ``snapshot_moves``).
+    """
+    g = check_rng(rng)
+    layout_rng, *rest = g.spawn(1 + 2 * len(strategies))
+    with PretouchScene(scene_config, rng=layout_rng) as scene:
+        out = {"truth": scene.truth, "config": scene.pretouch, "specs": scene.specs, "results": {}}
+        for k, s in enumerate(strategies):
+            out["results"][s] = explore(scene.reader(rest[2 * k]), s, scene.pretouch, rng=rest[2 * k + 1],
+                                        max_moves=max_moves, snapshot_moves=snapshot_moves)
+    return out
+
+
+def pretouch_repetition(rng, repetition: int = 0, *, strategies=STRATEGIES, max_moves: int = 600,
+                        record_every: int = 10, localise_at=(300,),
+                        scene_config: PretouchSceneConfig | None = None) -> list[dict]:
+    """Experiment function for :func:`tactile_lib.experiments.run_repetitions`.
+
+    Returns
+    -------
+    list of dict
+        One row per strategy and recorded move (every ``record_every`` moves and the last one):
+        ``strategy``, ``move``, ``entropy``; rows at ``localise_at`` moves and at the last move
+        also carry ``n_true``, ``n_detected``, ``n_found``, ``count_correct``, ``all_found``,
+        ``centroid_error_xy_m``, ``mean_iou`` (absent from the other rows).
+    """
+    loc = sorted({int(m) for m in localise_at if 0 <= int(m) <= max_moves} | {int(max_moves)})
+    run = run_strategies(rng, strategies=strategies, max_moves=max_moves, snapshot_moves=loc,
+                         scene_config=scene_config)
+    cfg, truth = run["config"], run["truth"]
+    rows = []
+    for s, res in run["results"].items():
+        moves = sorted(set(range(0, res.n_moves + 1, record_every)) | {res.n_moves} | set(m for m in loc if m <= res.n_moves))
+        for m in moves:
+            row = {"strategy": s, "move": int(m), "entropy": float(res.entropy[m])}
+            p = res.snapshots.get(m, res.probabilities if m == res.n_moves else None)
+            if m in loc and p is not None:
+                sc = score_localisation(localise_objects(p, cfg), truth, cfg)
+                row.update({k: sc[k] for k in ("n_true", "n_detected", "n_found", "count_correct", "all_found",
+                                               "centroid_error_xy_m", "mean_iou")})
+            rows.append(row)
+    return rows
