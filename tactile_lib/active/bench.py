@@ -1,0 +1,80 @@
+"""Benchmarks of chapters 03–04 (``tactile-workbook bench``).
+
+* one AT-LPP step (query + refit of the chosen property's model with reused hyperparameters +
+  its competence) at the paper's size (9 objects, 3 properties, ~20 samples per property);
+* the scikit-learn reference for the same refit (``GaussianProcessClassifier`` with the same
+  fixed kernel), as a speed-up ratio of the vectorised model;
+* the 30-repetition paper-scale Fig. 7 study (4 conditions × 3 strategies × 60 steps, synthetic
+  9-object features); ``quick`` times 2 repetitions and extrapolates to 30.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ..bench import BenchResult, timeit
+from .atlpp import ATLPP, learning_curves
+from .synthetic import make_property_blobs
+
+__all__ = ["benchmarks", "paper_study_seconds"]
+
+STUDY_REPETITIONS = 30
+STUDY_STEPS = 60
+
+
+def paper_study_seconds(n_repetitions: int = STUDY_REPETITIONS, n_steps: int = STUDY_STEPS, rng=0) -> float:
+    """Wall time (s) of ``n_repetitions`` of the Fig. 7 study: all properties + each single one."""
+    features = make_property_blobs(rng=rng)
+    t0 = time.perf_counter()
+    for props in (None, ("stiffness",), ("texture",), ("thermal",)):
+        for r in range(n_repetitions):
+            learning_curves(features, properties=props, n_steps=n_steps, rng=r)
+    return time.perf_counter() - t0
+
+
+def benchmarks(quick: bool) -> list[BenchResult]:
+    """Benchmarks with BLAS limited to one thread (as the tests and notebooks run)."""
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(1):
+        return _benchmarks(quick)
+
+
+def _benchmarks(quick: bool) -> list[BenchResult]:
+    from sklearn.gaussian_process import GaussianProcessClassifier
+    from sklearn.gaussian_process.kernels import RBF
+    from sklearn.gaussian_process.kernels import ConstantKernel as C
+
+    f = make_property_blobs(rng=0)
+    X = {k: a[:, :7].reshape(-1, a.shape[2]) for k, a in f.items()}        # 63 samples per property
+    y = {k: np.repeat(np.arange(9), 7) for k in f}
+    learner = ATLPP(reselect_every=10 ** 9, random_state=0).fit(X, y)
+    x_new = f["texture"][3, 8]
+
+    def step():
+        learner.query()
+        learner.teach(3, "texture", x_new)
+
+    t_step = timeit(step, repeat=3 if quick else 10)
+    m = learner.models_["texture"]
+    kern = C(m.amplitude_) * RBF(m.length_scale_)
+    Xs = (learner.X_["texture"] - m.mean_) / m.scale_
+
+    def sk_refit():
+        g = GaussianProcessClassifier(kern, optimizer=None).fit(Xs, learner.y_["texture"])
+        g.predict_proba(Xs)
+
+    t_sk = timeit(sk_refit, repeat=2 if quick else 5)
+    reps = 2 if quick else STUDY_REPETITIONS
+    t_study = paper_study_seconds(reps) * STUDY_REPETITIONS / reps
+    budget_step = 600.0 / (STUDY_REPETITIONS * 4 * 3 * STUDY_STEPS)
+    return [
+        BenchResult("AT-LPP step (query + refit 1 property + Ψ), 9 obj", t_step * 1e3, "ms", budget_step * 1e3, False,
+                    "share of the 10-min 30-run study budget per step"),
+        BenchResult("GPC refit+predict: vectorised vs sklearn (speed-up)", t_sk / t_step, "×", 1.0, True,
+                    "sklearn GaussianProcessClassifier, same fixed kernel"),
+        BenchResult("30-run paper-scale Fig. 7 study" + (" (extrapolated from 2)" if quick else ""), t_study, "s", 600.0,
+                    False, "issue 5 target: <= 10 min on 2 cores"),
+    ]
