@@ -217,6 +217,8 @@ class ExplorationResult:
         Normalised grid entropy after each move (index 0: after the first reading at the start).
     probabilities : ndarray of shape (nx, ny, nz)
         The final grid.
+    readings : ndarray of shape (n_moves + 1, n_sensors)
+        The proximity readings taken at each location.
     snapshots : dict[int, ndarray]
         Grids after the moves listed in ``snapshot_moves``.
     stopped : str
@@ -228,6 +230,7 @@ class ExplorationResult:
     trajectory: np.ndarray
     entropy: np.ndarray
     probabilities: np.ndarray
+    readings: np.ndarray
     snapshots: dict = field(default_factory=dict)
     stopped: str = "max_moves"
 
@@ -269,7 +272,7 @@ def explore(read_sensors, strategy: str = "active", config: PretouchConfig | Non
     snaps = set(int(s) for s in snapshot_moves)
     cur = np.asarray(start, dtype=int)
     neighbours(cur, config.grid_shape[:2])  # validates start
-    cols, ents, out = [cur.copy()], [], {}
+    cols, ents, reads, out = [cur.copy()], [], [], {}
     stopped = "max_moves"
     for move in range(max_moves + 1):
         if move > 0:
@@ -280,6 +283,7 @@ def explore(read_sensors, strategy: str = "active", config: PretouchConfig | Non
         if z.shape[0] != xy.shape[0]:
             raise ValueError(f"read_sensors must return {xy.shape[0]} readings; received {z.shape[0]}")
         grid.update(xy, z)
+        reads.append(z)
         planner.visited(cur)
         ents.append(grid.entropy())
         if move in snaps:
@@ -289,4 +293,4 @@ def explore(read_sensors, strategy: str = "active", config: PretouchConfig | Non
             break
     cols = np.asarray(cols)
     traj = np.column_stack([config.column_centre(cols), np.full(len(cols), config.sensor_height)])
-    return ExplorationResult(strategy, cols, traj, np.asarray(ents), grid.p.copy(), out, stopped)
+    return ExplorationResult(strategy, cols, traj, np.asarray(ents), grid.p.copy(), np.asarray(reads), out, stopped)

@@ -1,0 +1,114 @@
+"""The pybullet pre-touch scene, the repetition experiment, the merge study, plots and the recording."""
+
+import numpy as np
+import pytest
+
+from tactile_lib.pretouch import PretouchConfig, localise_objects, points_in_boxes
+from tactile_lib.sim.catalogue import KABOLI_RAL_OBJECTS
+from tactile_lib.sim.pretouch_scene import (PretouchScene, PretouchSceneConfig, fit_to_workspace,
+                                            pretouch_repetition, run_strategies)
+
+
+@pytest.fixture(scope="module")
+def scene():
+    with PretouchScene(rng=3) as s:
+        yield s
+
+
+def test_scene_places_the_nine_objects_inside_the_workspace(scene):
+    assert len(scene.truth) == 9 and len(scene.body_ids) == 9
+    for b, spec in zip(scene.truth, scene.specs):
+        assert b.size == spec.size and b.size[2] <= 0.09
+        assert 0 <= b.centre[0] <= 1.10 and 0 <= b.centre[1] <= 0.64
+
+
+def test_ray_cast_distances_match_the_object_tops(scene):
+    c = np.array([b.centre[:2] for b in scene.truth])
+    d = scene.distances(c)
+    tops = np.array([b.size[2] for b in scene.truth])
+    # centres of boxes and crosses are on the object; a heart or triangle centre may be too
+    on = np.array([s.shape in ("box", "cross") for s in scene.specs])
+    assert np.allclose(d[on], 0.10 - tops[on], atol=2e-3)
+    free = np.array([[0.003, 0.003]])
+    if not points_in_boxes(free, scene.truth).any():
+        assert scene.distances(free)[0] == pytest.approx(0.10, abs=2e-3)
+    z = scene.reader(rng=0)(c)
+    assert z.shape == (9,) and np.all((z >= 0) & (z <= 1))
+    with pytest.raises(ValueError, match=r"\(n, 2\)"):
+        scene.distances([1.0, 2.0, 3.0])
+
+
+def test_fit_to_workspace_lays_tall_boxes_down():
+    det = next(s for s in KABOLI_RAL_OBJECTS if s.name == "tableware_detergent")
+    assert fit_to_workspace(det, 0.09).size == (0.20, 0.10, 0.06)
+    small = next(s for s in KABOLI_RAL_OBJECTS if s.name == "sponge")
+    assert fit_to_workspace(small, 0.09) is small
+
+
+def test_scene_config_matches_the_likelihood_to_the_sensor_model():
+    assert PretouchSceneConfig().pretouch_config().beyond_table == "extrapolate"
+    assert PretouchSceneConfig(sensor_model="sim").pretouch_config().beyond_table == "clamp"
+    with pytest.raises(ValueError, match="sensor_model"):
+        PretouchSceneConfig(sensor_model="lidar")
+
+
+def test_repetition_rows_are_tidy_and_deterministic():
+    kw = dict(max_moves=30, record_every=10, localise_at=(20,))
+    a = pretouch_repetition(np.random.default_rng(1), 0, **kw)
+    b = pretouch_repetition(np.random.default_rng(1), 0, **kw)
+    assert a == b
+    moves = sorted({r["move"] for r in a})
+    assert moves == [0, 10, 20, 30]
+    assert {r["strategy"] for r in a} == {"active", "uniform", "random"}
+    loc = [r for r in a if "n_detected" in r]
+    assert {r["move"] for r in loc} == {20, 30} and all(r["n_true"] == 9 for r in loc)
+    assert all(0.0 <= r["entropy"] <= 1.0 for r in a)
+
+
+def test_active_finds_objects_in_a_short_scene_run():
+    run = run_strategies(5, strategies=("active",), max_moves=120, snapshot_moves=())
+    res = run["results"]["active"]
+    assert res.entropy[-1] < res.entropy[0]
+    assert res.readings.shape == (121, 7)
+    assert len(localise_objects(res.probabilities, run["config"])) >= 1
+
+
+def test_merge_study_fails_for_touching_objects_and_succeeds_far_apart():
+    from tactile_lib.pretouch.studies import merge_study
+
+    rows = merge_study([0.0, 0.12], axes=("x",), n_trials=2, rng=0)
+    by_gap = {g: [r["count_correct"] for r in rows if r["gap_m"] == g] for g in (0.0, 0.12)}
+    assert not any(by_gap[0.0]) and all(r["n_detected"] == 1 for r in rows if r["gap_m"] == 0.0)
+    assert any(by_gap[0.12])
+    with pytest.raises(ValueError, match="gaps_m"):
+        merge_study([-0.01])
+
+
+def test_plots_and_recording(tmp_path):
+    import pandas as pd
+
+    from tactile_lib.recording import read_entity_paths, start_recording
+    from tactile_lib.viz.pretouch import (log_exploration, plot_entropy_curves, plot_exploration,
+                                          plot_merge_study, pretouch_blueprint)
+
+    rows = pretouch_repetition(np.random.default_rng(2), 0, max_moves=20, record_every=10, localise_at=())
+    fig = plot_entropy_curves(pd.DataFrame(rows))
+    assert "entropy" in fig.axes[0].get_ylabel()
+    run = run_strategies(2, strategies=("active",), max_moves=20, snapshot_moves=(0, 10, 20))
+    cfg, res = run["config"], run["results"]["active"]
+    det = localise_objects(res.probabilities, cfg)
+    fig = plot_exploration(res.probabilities, res.trajectory, det, run["truth"], cfg, title="active")
+    assert fig.axes[0].get_xlabel() == "x (m)"
+    fig = plot_merge_study(pd.DataFrame({"axis": ["x", "x"], "gap_m": [0.0, 0.05], "count_correct": [False, True]}),
+                           cfg.cell_size)
+    assert "gap" in fig.axes[0].get_xlabel()
+    with pytest.raises(ValueError, match="strategy"):
+        plot_entropy_curves(pd.DataFrame({"move": [0]}))
+    rec = start_recording("02_test_pretouch", blueprint=pretouch_blueprint(), folder=tmp_path)
+    log_exploration(rec, res, cfg, truth=run["truth"], detected=det, log_readings=True)
+    path = rec.close()
+    if path is not None:
+        paths = read_entity_paths(path)
+        for e in ("/world/active/end_effector", "/grid/active/occupancy", "/grid/active/entropy",
+                  "/world/objects/truth", "/skin/cell_0/proximity"):
+            assert e in paths or e.lstrip("/") in paths
