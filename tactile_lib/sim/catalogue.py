@@ -53,7 +53,7 @@ SHAPES: tuple[str, ...] = ("box", "cylinder", "triangle", "cross", "heart")
 #: gives ≈ 20 N per cell, ≈ 6.6 N per force sensor: inside the 10-N range of Table I).
 SKIN_CELL_STIFFNESS: float = 1.0e4
 #: Damping of one skin cell's cover, N·s/m.
-SKIN_CELL_DAMPING: float = 30.0
+SKIN_CELL_DAMPING: float = 3.0
 
 
 @dataclass(frozen=True)

@@ -6,12 +6,24 @@ functions turn them into readings, with every random draw taken from the caller'
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .. import skin_spec
 from ..runtime import check_rng
 
-__all__ = ["proximity_mean_std", "proximity_reading"]
+__all__ = [
+    "proximity_mean_std",
+    "proximity_reading",
+    "force_sensor_weights",
+    "force_sensor_readings",
+    "AccelerometerConfig",
+    "texture_profile",
+    "texture_vibration",
+    "ThermalConfig",
+    "skin_temperature",
+]
 
 
 def _finite_array(name: str, value, *, ndim_min: int = 0) -> np.ndarray:
@@ -84,3 +96,461 @@ def proximity_reading(distance_m, rng=None) -> np.ndarray:
     g = check_rng(rng)
     z = mu + sd * g.standard_normal(mu.shape)
     return np.clip(z, 0.0, 1.0)
+
+
+# --------------------------------------------------------------------------- force
+
+_SENSOR_XY = skin_spec.force_sensor_offsets()[:, :2]     # (3, 2) triangle around the cell centre
+
+
+def force_sensor_weights(contact_xy) -> np.ndarray:
+    """Share of a cell's normal force carried by each of its three force sensors.
+
+    The cell's cover is a rigid plate on three load cells at the corners of a triangle
+    (:func:`tactile_lib.skin_spec.force_sensor_offsets`); statics of a plate on three supports
+    gives the barycentric coordinates of the contact point in that triangle. Points outside the
+    triangle are clipped to it (weights ≥ 0, renormalised to sum to 1).
+
+    Parameters
+    ----------
+    contact_xy : array_like of shape (..., 2)
+        Contact point relative to the cell centre in the patch frame, m.
+
+    Returns
+    -------
+    ndarray of shape (..., 3)
+        Non-negative weights summing to 1.
+    """
+    xy = _finite_array("contact_xy", contact_xy, ndim_min=1)
+    if xy.shape[-1] != 2:
+        raise ValueError(f"contact_xy must have shape (..., 2); received shape {xy.shape}")
+    a, b, c = _SENSOR_XY
+    T = np.array([[a[0] - c[0], b[0] - c[0]], [a[1] - c[1], b[1] - c[1]]])
+    lam = np.linalg.solve(T, (xy - c).reshape(-1, 2).T).T          # (n, 2)
+    w = np.concatenate([lam, 1.0 - lam.sum(axis=1, keepdims=True)], axis=1)
+    w = np.clip(w, 0.0, None)
+    w /= w.sum(axis=1, keepdims=True)
+    return w.reshape(xy.shape[:-1] + (3,))
+
+
+def force_sensor_readings(cell_force, contact_xy, rng=None, *, gains=None, noise_n: float = 0.005,
+                          saturation_n: float = skin_spec.FORCE_RANGE_N[1]) -> np.ndarray:
+    """Readings of the 21 normal-force sensors from the cells' normal contact forces.
+
+    ``F_{c,j} = clip(g_{c,j} · w_j(p_c) · F_c + ε, 0, 10 N)`` with ``w`` from
+    :func:`force_sensor_weights`, per-sensor gains ``g`` (calibration spread) and Gaussian
+    noise ``ε ~ N(0, noise_n)``; Table I's range 0–10 N saturates the reading.
+
+    Parameters
+    ----------
+    cell_force : array_like of shape (n_steps, 7)
+        Normal contact force on each cell, N (≥ 0; from pybullet's soft contact).
+    contact_xy : array_like of shape (n_steps, 7, 2)
+        Force-weighted contact point on each cell relative to its centre, m.
+    rng : None, int or Generator
+    gains : array_like of shape (21,), optional
+        Sensor gains (default 1).
+    noise_n : float
+        Noise standard deviation, N.
+    saturation_n : float
+        Upper end of the range, N.
+
+    Returns
+    -------
+    ndarray of shape (n_steps, 21)
+        Sensor ``3 c + j`` is sensor ``j`` of cell ``c``, N.
+    """
+    f = _finite_array("cell_force", cell_force)
+    if f.ndim != 2 or f.shape[1] != skin_spec.N_CELLS:
+        raise ValueError(f"cell_force must have shape (n_steps, {skin_spec.N_CELLS}); received shape {f.shape}")
+    if np.any(f < 0):
+        raise ValueError("cell_force must be >= 0 N (normal contact forces push)")
+    xy = _finite_array("contact_xy", contact_xy)
+    if xy.shape != f.shape + (2,):
+        raise ValueError(f"contact_xy must have shape {f.shape + (2,)}; received shape {xy.shape}")
+    if not (np.isfinite(noise_n) and noise_n >= 0):
+        raise ValueError(f"noise_n must be a non-negative number of N; received {noise_n!r}")
+    if not (np.isfinite(saturation_n) and saturation_n > 0):
+        raise ValueError(f"saturation_n must be a positive number of N; received {saturation_n!r}")
+    g = np.ones(3 * skin_spec.N_CELLS) if gains is None else _finite_array("gains", gains)
+    if g.shape != (3 * skin_spec.N_CELLS,):
+        raise ValueError(f"gains must have shape ({3 * skin_spec.N_CELLS},); received shape {g.shape}")
+    w = force_sensor_weights(xy)                                  # (n, 7, 3)
+    out = (w * f[..., None]).reshape(f.shape[0], -1) * g
+    out = out + noise_n * check_rng(rng).standard_normal(out.shape)
+    return np.clip(out, 0.0, saturation_n)
+
+
+# --------------------------------------------------------------------------- accelerometer
+
+
+@dataclass(frozen=True)
+class AccelerometerConfig:
+    """Vibration model of a skin cell sliding over a textured surface.
+
+    Physics. The surface height ``h(s)`` under a cell (``s``: distance slid, m) modulates the
+    contact force: normally ``δF_z = k_c φ h`` (the cover's contact stiffness ``k_c`` compresses
+    by the local height) and tangentially ``δF_x = (1 + μ²) F_n h'(s)`` (the asperity slope
+    tilts the contact normal, the classical slope correction to Coulomb friction). Each force
+    drives the cell's effective mass ``mass`` on its mount, a damped oscillator of natural
+    frequency ``mount_frequency`` and damping ratio ``mount_damping``: acceleration
+    ``a(ω) = -ω² δF(ω) / (K − m ω² + i c ω)``. Below the mount resonance the response grows as
+    ω², so faster sliding (higher temporal frequencies v / λ) gives more vibration; ``φ = 1 −
+    exp(−F_n / engagement_force)`` is the share of asperities engaged, so vibration also grows
+    with the normal force and vanishes off contact. The lateral axis carries ``lateral_coupling``
+    of the tangential response from an independent track (cross-talk, 2-D texture). On top:
+    a common-mode arm vibration (band-limited around ``arm_vibration_frequency``), gravity,
+    white sensor noise and 10-bit quantisation, clipped at ±2 g, sampled at ``sample_rate``.
+
+    Attributes
+    ----------
+    sample_rate : float
+        Hz (Table I: 1 kHz).
+    mass : float
+        Effective moving mass behind one cell (cell, patch, flange share), kg.
+    mount_frequency : float
+        Hz.
+    mount_damping : float
+        Damping ratio.
+    engagement_force : float
+        N.
+    lateral_coupling : float
+        Dimensionless.
+    arm_vibration_rms : tuple of 2 floats
+        Range of the arm's vibration RMS per trial, m/s².
+    arm_vibration_frequency : float
+        Hz.
+    noise_rms : float
+        White sensor noise per axis, m/s².
+    resolution_bits : int
+        ADC bits over the ±2 g range.
+    """
+
+    sample_rate: float = 1000.0
+    mass: float = 0.1
+    mount_frequency: float = 8.0
+    mount_damping: float = 0.3
+    engagement_force: float = 0.1
+    lateral_coupling: float = 0.3
+    arm_vibration_rms: tuple[float, float] = (0.01, 0.04)
+    arm_vibration_frequency: float = 12.0
+    noise_rms: float = 0.03
+    resolution_bits: int = 10
+
+    def __post_init__(self):
+        for name in ("sample_rate", "mass", "mount_frequency", "mount_damping", "engagement_force"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ValueError(f"{name} must be positive; received {v!r}")
+        if not (0 <= self.lateral_coupling <= 1):
+            raise ValueError(f"lateral_coupling must be in [0, 1]; received {self.lateral_coupling!r}")
+        if self.noise_rms < 0:
+            raise ValueError(f"noise_rms must be >= 0 m/s²; received {self.noise_rms!r}")
+
+
+G = 9.81
+ACC_LIMIT = skin_spec.ACC_RANGE_G * G       #: ±2 g in m/s²
+
+
+def texture_profile(texture, s, rng=None, *, lateral=None, rib_angle: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Height ``h(s)`` and slope ``h'(s)`` of a texture along tracks, m and dimensionless.
+
+    Random component: white noise smoothed by a Gaussian kernel of width ``λc / 2``, which gives
+    a Gaussian autocorrelation ``exp(−Δs² / λc²)``, scaled to RMS ``rms_roughness``. Each distinct
+    ``lateral`` coordinate (rounded to ``λc``) is an independent track, so cells on the same line
+    see the same profile shifted in time. Regular component: a plane wave of RMS
+    ``period_amplitude``, wavelength ``period``, ribs turned by ``rib_angle`` (rad) from the
+    slide's normal.
+
+    Parameters
+    ----------
+    texture : TextureModel
+    s : array_like of shape (n_steps, n_tracks)
+        Distance slid by each cell, m (uniformly sampled in time).
+    rng : None, int or Generator
+    lateral : array_like of shape (n_tracks,), optional
+        Lateral coordinate of each cell, m (default: all on one line).
+    rib_angle : float
+
+    Returns
+    -------
+    h, slope : ndarray of shape (n_steps, n_tracks)
+    """
+    from scipy.ndimage import gaussian_filter1d
+
+    from .materials import TextureModel
+
+    if not isinstance(texture, TextureModel):
+        raise TypeError(f"texture must be a TextureModel; received {type(texture).__name__}")
+    s = _finite_array("s", s)
+    if s.ndim != 2:
+        raise ValueError(f"s must have shape (n_steps, n_tracks); received shape {s.shape}")
+    n_tr = s.shape[1]
+    lat = np.zeros(n_tr) if lateral is None else _finite_array("lateral", lateral)
+    if lat.shape != (n_tr,):
+        raise ValueError(f"lateral must have shape ({n_tr},); received shape {lat.shape}")
+    g = check_rng(rng)
+    lc = texture.correlation_length
+    dx = min(lc / 8.0, 2e-5)
+    lo, hi = float(s.min()) - 4 * lc, float(s.max()) + 4 * lc
+    grid = np.arange(lo, hi + dx, dx)
+    h = np.zeros_like(s)
+    slope = np.zeros_like(s)
+    if texture.rms_roughness > 0:
+        keys = np.round(lat / lc).astype(np.int64)
+        for key in np.unique(keys):
+            prof = gaussian_filter1d(g.standard_normal(grid.size), sigma=lc / 2 / dx, mode="wrap")
+            prof *= texture.rms_roughness / max(float(prof.std()), 1e-300)
+            dprof = np.gradient(prof, dx)
+            cols = np.flatnonzero(keys == key)
+            h[:, cols] = np.interp(s[:, cols], grid, prof)
+            slope[:, cols] = np.interp(s[:, cols], grid, dprof)
+    if texture.period_amplitude > 0:
+        phase0 = g.uniform(0, 2 * np.pi)
+        kx = 2 * np.pi / texture.period * np.cos(rib_angle)
+        ky = 2 * np.pi / texture.period * np.sin(rib_angle)
+        arg = kx * s + ky * lat[None, :] + phase0
+        amp = texture.period_amplitude * np.sqrt(2.0)
+        h = h + amp * np.sin(arg)
+        slope = slope + amp * kx * np.cos(arg)
+    return h, slope
+
+
+def _oscillator_response(force: np.ndarray, cfg: AccelerometerConfig) -> np.ndarray:
+    """Acceleration of the mounted cell mass driven by ``force`` (n_steps, ...), m/s²."""
+    n = force.shape[0]
+    nfft = 1 << int(np.ceil(np.log2(2 * n)))
+    w = 2 * np.pi * np.fft.rfftfreq(nfft, d=1.0 / cfg.sample_rate)
+    m = cfg.mass
+    K = m * (2 * np.pi * cfg.mount_frequency) ** 2
+    c = 2 * cfg.mount_damping * np.sqrt(K * m)
+    H = -(w ** 2) / (K - m * w ** 2 + 1j * c * w)
+    F = np.fft.rfft(force - force.mean(axis=0), n=nfft, axis=0)
+    shape = (-1,) + (1,) * (force.ndim - 1)
+    return np.fft.irfft(F * H.reshape(shape), n=nfft, axis=0)[:n]
+
+
+def texture_vibration(material, s, normal_force, rng=None, *, lateral=None, gravity_patch=(0.0, 0.0, G),
+                      config: AccelerometerConfig | None = None, rib_angle: float = 0.0,
+                      slide_angle: float = 0.0) -> np.ndarray:
+    """Three-axis accelerometer readings of the cells while sliding, m/s² (see
+    :class:`AccelerometerConfig` for the physics).
+
+    Parameters
+    ----------
+    material : Material
+        Object material (texture, friction, stiffness).
+    s : array_like of shape (n_steps, n_cells)
+        Distance slid by each cell along the slide direction, m, sampled at ``config.sample_rate``.
+    normal_force : array_like of shape (n_steps, n_cells)
+        Normal force on each cell, N (≥ 0).
+    rng : None, int or Generator
+    lateral : array_like of shape (n_cells,), optional
+        Lateral coordinate of each cell across the slide, m.
+    gravity_patch : sequence of 3 floats
+        Specific force of gravity in the patch frame, m/s² (the accelerometer's static reading).
+    config : AccelerometerConfig, optional
+    rib_angle : float
+        Orientation of a regular texture's ribs, rad.
+    slide_angle : float
+        Direction of the slide in the patch frame, rad (the vibration computed along / across the
+        slide is rotated into the accelerometers' patch axes).
+
+    Returns
+    -------
+    ndarray of shape (n_steps, n_cells, 3)
+        Patch axes (x, y in the skin plane, z along the skin normal), clipped to ±2 g, quantised.
+    """
+    from .catalogue import SKIN_CELL_STIFFNESS, contact_stiffness
+    from .materials import Material
+
+    cfg = config or AccelerometerConfig()
+    if not isinstance(material, Material):
+        raise TypeError(f"material must be a Material; received {type(material).__name__}")
+    s = _finite_array("s", s)
+    fn = _finite_array("normal_force", normal_force)
+    if s.ndim != 2 or fn.shape != s.shape:
+        raise ValueError(f"s and normal_force must have the same shape (n_steps, n_cells); "
+                         f"received {s.shape} and {fn.shape}")
+    if s.shape[0] < 4:
+        raise ValueError(f"need at least 4 time steps; received {s.shape[0]}")
+    if np.any(fn < 0):
+        raise ValueError("normal_force must be >= 0 N")
+    grav = _finite_array("gravity_patch", gravity_patch)
+    if grav.shape != (3,):
+        raise ValueError(f"gravity_patch must have shape (3,); received shape {grav.shape}")
+    g = check_rng(rng)
+    n, nc = s.shape
+    h, slope = texture_profile(material.texture, s, g, lateral=lateral, rib_angle=rib_angle)
+    # an independent realisation for the lateral axis
+    _, slope_y = texture_profile(material.texture, s, g, lateral=None if lateral is None else np.asarray(lateral) + 1.0,
+                                 rib_angle=rib_angle + np.pi / 2)
+    phi = 1.0 - np.exp(-fn / cfg.engagement_force)
+    kc = contact_stiffness(material) if material.stiffness > 0 else SKIN_CELL_STIFFNESS
+    mu = material.friction
+    f_z = kc * phi * h
+    f_x = (1.0 + mu ** 2) * fn * slope
+    f_y = cfg.lateral_coupling * (1.0 + mu ** 2) * fn * slope_y
+    acc = _oscillator_response(np.stack([f_x, f_y, f_z], axis=-1), cfg)      # (n, nc, 3) slide frame
+    ca, sa = np.cos(slide_angle), np.sin(slide_angle)
+    acc = np.stack([ca * acc[..., 0] - sa * acc[..., 1], sa * acc[..., 0] + ca * acc[..., 1], acc[..., 2]], axis=-1)
+    # common-mode arm vibration: band-limited noise around arm_vibration_frequency
+    t = np.arange(n) / cfg.sample_rate
+    rms = g.uniform(*cfg.arm_vibration_rms)
+    freqs = cfg.arm_vibration_frequency * (1.0 + 0.15 * g.standard_normal(8))
+    ph = g.uniform(0, 2 * np.pi, size=(8, 3))
+    arm = np.sin(2 * np.pi * freqs[None, :, None] * t[:, None, None] + ph[None]).sum(axis=1)  # (n, 3)
+    arm *= rms / max(float(arm.std()), 1e-300)
+    acc = acc + arm[:, None, :] + grav[None, None, :]
+    acc = acc + cfg.noise_rms * g.standard_normal(acc.shape)
+    lsb = 2 * ACC_LIMIT / 2 ** cfg.resolution_bits
+    acc = np.round(acc / lsb) * lsb
+    return np.clip(acc, -ACC_LIMIT, ACC_LIMIT)
+
+
+# --------------------------------------------------------------------------- temperature
+
+
+@dataclass(frozen=True)
+class ThermalConfig:
+    """Heat exchange between a skin cell and a touched object, and the sensor's response.
+
+    Physics. Each cell is a lumped thermal mass (areal heat capacity ``areal_capacity``,
+    J/(m²·K): a silicone cover over the cell's PCB) warmed by its own electronics: at rest it
+    relaxes with time constant ``recovery_tau`` towards ``ambient + self_heating``. On contact,
+    heat flows into the object, modelled as a semi-infinite body of effusivity ``e``: a surface
+    held at a temperature step loses ``q = e ΔT / √(π t)`` (the conductance ``e / √(π t)`` of a
+    semi-infinite body), in series with the contact resistance ``contact_resistance``
+    (m²·K/W), so ``h(t) = 1 / (R_c + √(π t) / e)`` and
+
+        dT/dt = (T_rest − T) / τ_r − φ h(t) (T − T_obj) / C_A,
+
+    with ``φ`` the cell's contact-area fraction. At t → 0 this reproduces the contact
+    temperature of two semi-infinite bodies: a larger effusivity gives a larger, faster drop.
+    The sensor (7 Hz bandwidth, Table I) is first order with ``τ_s = 1 / (2π · 7 Hz)``; readings
+    carry white noise ``noise_c`` and are quantised to ``resolution_c``.
+
+    Attributes
+    ----------
+    ambient : float
+        Mean room temperature, °C (each trial draws ±``ambient_sd``).
+    ambient_sd : float
+        K.
+    self_heating : float
+        Rest temperature above ambient, K (each trial draws ±``self_heating_sd``).
+    self_heating_sd : float
+        K.
+    areal_capacity : float
+        J/(m²·K).
+    recovery_tau : float
+        s.
+    contact_resistance : float
+        m²·K/W (each trial draws a log-normal spread ``contact_resistance_sd``).
+    contact_resistance_sd : float
+        Log-normal σ.
+    bandwidth : float
+        Hz.
+    sample_rate : float
+        Recorded rate, Hz.
+    noise_c : float
+        K.
+    resolution_c : float
+        K.
+    integration_step : float
+        s.
+    """
+
+    ambient: float = 24.0
+    ambient_sd: float = 0.4
+    self_heating: float = 8.0
+    self_heating_sd: float = 0.3
+    areal_capacity: float = 2250.0
+    recovery_tau: float = 8.0
+    contact_resistance: float = 1.0e-3
+    contact_resistance_sd: float = 0.2
+    bandwidth: float = skin_spec.BANDWIDTH_HZ["temperature"]
+    sample_rate: float = 10.0
+    noise_c: float = 0.02
+    resolution_c: float = 0.01
+    integration_step: float = 0.01
+
+    def __post_init__(self):
+        for name in ("areal_capacity", "recovery_tau", "contact_resistance", "bandwidth", "sample_rate",
+                     "integration_step"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ValueError(f"{name} must be positive; received {v!r}")
+        if self.sample_rate * self.integration_step > 1:
+            raise ValueError("integration_step must be <= 1 / sample_rate")
+
+
+def skin_temperature(effusivity: float, contact_fraction, contact_time: float, lift_time: float, rng=None,
+                     *, config: ThermalConfig | None = None) -> tuple[np.ndarray, np.ndarray, dict]:
+    """Temperature readings of the cells during a static contact and the recovery after it.
+
+    Parameters
+    ----------
+    effusivity : float
+        Object's thermal effusivity, W·s^½/(m²·K) (> 0).
+    contact_fraction : array_like of shape (n_cells,)
+        Contact-area fraction φ of each cell during the hold, in [0, 1].
+    contact_time : float
+        Duration of the static contact, s (kaboli-ral: 15 s).
+    lift_time : float
+        Duration of the recovery with the end effector lifted, s (kaboli-ral: 30 s).
+    rng : None, int or Generator
+    config : ThermalConfig, optional
+
+    Returns
+    -------
+    time : ndarray of shape (n_samples,)
+        Seconds from the start of the contact (samples at ``sample_rate``).
+    temperature : ndarray of shape (n_samples, n_cells)
+        Sensor readings, °C.
+    info : dict
+        ``ambient``, ``rest`` temperatures (°C) and ``contact_resistance`` drawn for the trial.
+    """
+    cfg = config or ThermalConfig()
+    if not (isinstance(effusivity, (int, float, np.floating)) and np.isfinite(effusivity) and effusivity > 0):
+        raise ValueError(f"effusivity must be a positive number in W·s^½/(m²·K); received {effusivity!r}")
+    phi = _finite_array("contact_fraction", contact_fraction)
+    if phi.ndim != 1 or np.any(phi < 0) or np.any(phi > 1):
+        raise ValueError(f"contact_fraction must be a 1-D array with values in [0, 1]; received {phi!r}")
+    for name, v in (("contact_time", contact_time), ("lift_time", lift_time)):
+        if not (isinstance(v, (int, float, np.floating)) and np.isfinite(v) and v >= 0):
+            raise ValueError(f"{name} must be a non-negative number of s; received {v!r}")
+    if contact_time * cfg.sample_rate < 1:
+        raise ValueError(f"contact_time must hold at least one sample at {cfg.sample_rate} Hz; received {contact_time}")
+    g = check_rng(rng)
+    amb = cfg.ambient + cfg.ambient_sd * g.standard_normal()
+    rest = amb + cfg.self_heating + cfg.self_heating_sd * g.standard_normal()
+    t_obj = amb + 0.1 * g.standard_normal()
+    rc = cfg.contact_resistance * np.exp(cfg.contact_resistance_sd * g.standard_normal())
+    dt = cfg.integration_step
+    n_c = int(round(contact_time / dt))
+    n_l = int(round(lift_time / dt))
+    t = (np.arange(n_c + n_l) + 0.5) * dt
+    h = np.where(np.arange(n_c + n_l) < n_c, 1.0 / (rc + np.sqrt(np.pi * t) / effusivity), 0.0)
+    # exact exponential update per step for the linear ODE with piecewise-constant coefficients
+    a = 1.0 / cfg.recovery_tau + phi[None, :] * h[:, None] / cfg.areal_capacity           # (n, cells)
+    b = rest / cfg.recovery_tau + phi[None, :] * h[:, None] * t_obj / cfg.areal_capacity
+    decay = np.exp(-a * dt)
+    target = b / a
+    # T_{i+1} = target_i + (T_i - target_i) decay_i, solved in closed form with cumulative sums:
+    # T_n = e^{-L_n} (T_0 + sum_{k<n} target_k (1 - decay_k) e^{L_{k+1}}),  L_n = sum_{k<n} a_k dt
+    L = np.vstack([np.zeros((1, phi.size)), np.cumsum(a * dt, axis=0)])          # (n + 1, cells)
+    T0 = rest + 0.03 * g.standard_normal(phi.size)      # residual of the previous recovery
+    acc = np.vstack([np.zeros((1, phi.size)), np.cumsum(target * (1 - decay) * np.exp(L[1:]), axis=0)])
+    temp = np.exp(-L) * (T0[None, :] + acc)
+    # first-order sensor, exact discretisation
+    from scipy.signal import lfilter
+
+    tau_s = 1.0 / (2 * np.pi * cfg.bandwidth)
+    k = np.exp(-dt / tau_s)
+    sens, _ = lfilter([1 - k], [1, -k], temp, axis=0, zi=(k * temp[0])[None, :])
+    stride = int(round(1.0 / (cfg.sample_rate * dt)))
+    idx = np.arange(0, temp.shape[0] - 1, stride)
+    out = sens[idx] + cfg.noise_c * g.standard_normal((idx.size, phi.size))
+    out = np.round(out / cfg.resolution_c) * cfg.resolution_c
+    lo, hi = skin_spec.TEMPERATURE_RANGE_C
+    return idx * dt, np.clip(out, lo, hi), {"ambient": float(amb), "rest": float(rest), "contact_resistance": float(rc)}
