@@ -350,7 +350,12 @@ class _Scene:
 
 
 def _seed_of(rng) -> tuple[int, np.random.Generator]:
-    seed = int(check_rng(rng).integers(0, 2 ** 63 - 1))
+    """An int seed (``rng`` itself if it is one, else drawn from it) and its generator."""
+    if isinstance(rng, (int, np.integer)) and not isinstance(rng, bool):
+        check_rng(rng)                                   # validates (non-negative)
+        seed = int(rng)
+    else:
+        seed = int(check_rng(rng).integers(0, 2 ** 63 - 1))
     return seed, np.random.default_rng(seed)
 
 

@@ -171,11 +171,12 @@ class SkinPatch:
         starts = pos + self.centres @ rot.T
         normal = -rot[:, 2]
         rng_m = self.config.proximity_range
-        ends = starts + rng_m * normal
-        starts = starts + 1e-4 * normal
+        back = 0.003                 # start inside the dome so an indented cell still sees the surface
+        starts = starts - back * normal
+        ends = starts + (rng_m + back) * normal
         hits = self.world.call("rayTestBatch", starts.tolist(), ends.tolist())
         d = np.full(len(hits), rng_m)
         for i, h in enumerate(hits):
             if h[0] >= 0 and h[0] != self.body:
-                d[i] = h[2] * rng_m
+                d[i] = min(max(h[2] * (rng_m + back) - back, 0.0), rng_m)
         return d

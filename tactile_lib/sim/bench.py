@@ -1,0 +1,59 @@
+"""Chapter-01 benchmarks (``tactile-workbook bench``): real-time factor of each exploratory action
+and wall time to generate both skin datasets.
+
+* **simulated seconds per wall second** of press, slide and static contact (target ≥ 20× real
+  time, issue 3): mean over a few objects and seeds, one process.
+* **dataset generation wall time** (target ≤ 180 s on a 2-core machine): the full
+  ``kaboli_ral`` + ``kaboli_attl`` generation into a temporary folder; with ``quick=True`` it is
+  *estimated* from a subset of trials run the same way (parallel, all cores) and scaled to the
+  full 740 object-trials — the benchmark's name says so.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+
+from ..bench import BenchResult
+
+__all__ = ["benchmarks", "action_real_time_factor"]
+
+
+def action_real_time_factor(action: str, n_trials: int = 3, objects=(0, 3, 6)) -> float:
+    """Simulated seconds per wall second of ``action`` over ``n_trials`` seeds on kaboli-ral objects."""
+    from .actions import run_action
+    from .catalogue import KABOLI_RAL_OBJECTS
+
+    run_action(action, KABOLI_RAL_OBJECTS[0], rng=0)          # warm-up (imports, first connect)
+    sim = 0.0
+    t0 = time.perf_counter()
+    for i in range(n_trials):
+        for k in objects:
+            sim += run_action(action, KABOLI_RAL_OBJECTS[k], rng=1000 + i).duration
+    return sim / (time.perf_counter() - t0)
+
+
+def benchmarks(quick: bool) -> list[BenchResult]:
+    from ..datasets import skin
+    from ..sim.catalogue import KABOLI_ATTL_OBJECTS, KABOLI_RAL_OBJECTS
+
+    out = []
+    for action in ("press", "slide", "static"):
+        rtf = action_real_time_factor(action, n_trials=1 if quick else 3)
+        out.append(BenchResult(f"{action}: simulated s per wall s", rtf, "×", 20.0, True, "issue 3 target"))
+    n_full = (len(KABOLI_RAL_OBJECTS) + len(KABOLI_ATTL_OBJECTS)) * skin.N_TRIALS
+    if quick:
+        n_obj, n_tr = 4, 3
+        t0 = time.perf_counter()
+        skin.simulate_trials("kaboli_attl", rng=0, n_trials=n_tr, objects=n_obj, n_jobs=-1, progress=False)
+        wall = (time.perf_counter() - t0) * n_full / (n_obj * n_tr)
+        name = f"both skin datasets (estimated from {n_obj * n_tr} trials)"
+    else:
+        with tempfile.TemporaryDirectory() as tmp:
+            t0 = time.perf_counter()
+            skin.generate_kaboli_ral(folder=tmp, progress=False)
+            skin.generate_kaboli_attl(folder=tmp, progress=False)
+            wall = time.perf_counter() - t0
+        name = "both skin datasets from scratch (wall)"
+    out.append(BenchResult(name, wall, "s", 180.0, False, "issue 3 target, 2 cores"))
+    return out
