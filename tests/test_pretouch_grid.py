@@ -156,3 +156,15 @@ def test_paper_defaults():
     assert (c.p_max, c.d_max, c.sigma, c.entropy_stop, c.max_moves, c.threshold) == (0.9, 0.05, 0.6, 0.01, 600, 0.9)
     assert np.allclose(c.cell_size, [1.10 / 27, 0.64 / 24, 0.01])
     assert len(c.sensor_offsets_xy) == 7
+
+
+def test_zero_reading_is_censored_evidence_for_the_far_surface():
+    """A reading clipped to 0 counts as the Gaussian mass below 0: it favours the table over a
+    surface at 6.5 cm, and a column read as 0 repeatedly never turns 'occupied' deep down."""
+    g = OccupancyGrid(PretouchConfig())
+    ll = g.hypothesis_log_likelihood([0.0])[0]
+    assert ll[-1] > ll[6] > ll[3]  # free > hit at 6–7 cm > hit at 3–4 cm
+    xy = g.config.sensor_positions((2, 2))
+    for _ in range(10):
+        g.update(xy, np.zeros(7))
+    assert g.p[2, 2].max() < 0.5

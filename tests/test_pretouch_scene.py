@@ -80,6 +80,7 @@ def test_merge_study_fails_for_touching_objects_and_succeeds_far_apart():
     by_gap = {g: [r["count_correct"] for r in rows if r["gap_m"] == g] for g in (0.0, 0.12)}
     assert not any(by_gap[0.0]) and all(r["n_detected"] == 1 for r in rows if r["gap_m"] == 0.0)
     assert any(by_gap[0.12])
+    assert not any(r["resolved"] for r in rows if r["gap_m"] == 0.0)
     with pytest.raises(ValueError, match="gaps_m"):
         merge_study([-0.01])
 
@@ -99,7 +100,7 @@ def test_plots_and_recording(tmp_path):
     det = localise_objects(res.probabilities, cfg)
     fig = plot_exploration(res.probabilities, res.trajectory, det, run["truth"], cfg, title="active")
     assert fig.axes[0].get_xlabel() == "x (m)"
-    fig = plot_merge_study(pd.DataFrame({"axis": ["x", "x"], "gap_m": [0.0, 0.05], "count_correct": [False, True]}),
+    fig = plot_merge_study(pd.DataFrame({"axis": ["x", "x"], "gap_m": [0.0, 0.05], "resolved": [False, True]}),
                            cfg.cell_size)
     assert "gap" in fig.axes[0].get_xlabel()
     with pytest.raises(ValueError, match="strategy"):

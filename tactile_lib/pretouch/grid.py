@@ -13,7 +13,10 @@ workspace when the column is empty. The filter therefore uses the first-hit forw
 
 The likelihood of a reading ``z`` under a hypothesis is the paper's Gaussian ``N(μ(d), σ(d))``
 (§VII-B1 calibration table, linearly interpolated in ``d`` and averaged over a few depths inside
-the cell). Readings of several sensors are independent given the column (Eq. 1), so their
+the cell). Readings are normalised to [0, 1], so a reading of exactly 0 (or 1) is a *censored*
+observation: its likelihood is the Gaussian's mass below 0, ``Φ(−μ/σ)`` (above 1: ``Φ((μ−1)/σ)``),
+not the density at 0. Without this, the positive half of the noise around a near-zero mean looks
+like evidence for a closer surface and deep empty cells drift to "occupied". Readings of several sensors are independent given the column (Eq. 1), so their
 log-likelihoods add per hypothesis; one exact Bayes update then gives every cell's posterior
 marginal
 
@@ -97,8 +100,17 @@ def proximity_log_likelihood(readings, distance_m, beyond_table: str = "extrapol
     """
     z = check_readings(readings)
     mu, sd = proximity_mean_std(np.atleast_1d(np.asarray(distance_m, dtype=float)), beyond_table)
-    r = (z[:, None] - mu[None, :]) / sd[None, :]
-    return -0.5 * r * r - np.log(sd)[None, :] - _LOG_SQRT_2PI
+    return np.log(np.maximum(_censored_density(z[:, None], mu[None, :], sd[None, :]), 1e-300))
+
+
+def _censored_density(z, mu, sd):
+    """Gaussian density for 0 < z < 1, the mass below 0 at z = 0 and above 1 at z = 1 (broadcasting)."""
+    from scipy.special import ndtr
+
+    r = (z - mu) / sd
+    dens = np.exp(-0.5 * r * r) / (sd * np.sqrt(2.0 * np.pi))
+    dens = np.where(z <= 0.0, ndtr(-mu / sd), dens)
+    return np.where(z >= 1.0, ndtr((mu - 1.0) / sd), dens)
 
 
 def check_readings(readings, name: str = "readings") -> np.ndarray:
@@ -264,11 +276,9 @@ class OccupancyGrid:
         ndarray of shape (n, nz + 1)
         """
         z = check_readings(readings)
-        r = (z[:, None, None] - self._mu[None]) / self._sd[None]
-        dens = np.exp(-0.5 * r * r) / self._sd[None]  # (n, nz, S)
-        ll_hit = np.log(np.maximum(dens.mean(axis=2), 1e-300)) - _LOG_SQRT_2PI
-        rf = (z[:, None] - self._mu_free[None]) / self._sd_free[None]
-        ll_free = -0.5 * rf * rf - np.log(self._sd_free)[None] - _LOG_SQRT_2PI
+        dens = _censored_density(z[:, None, None], self._mu[None], self._sd[None])  # (n, nz, S)
+        ll_hit = np.log(np.maximum(dens.mean(axis=2), 1e-300))
+        ll_free = np.log(np.maximum(_censored_density(z[:, None], self._mu_free[None], self._sd_free[None]), 1e-300))
         return np.concatenate([ll_hit, ll_free], axis=1)
 
     # ------------------------------------------------------------------ update

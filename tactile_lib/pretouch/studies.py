@@ -51,7 +51,9 @@ def merge_study(gaps_m, *, axes=("x", "y"), n_trials: int = 6, size=(0.12, 0.08,
     Returns
     -------
     list of dict
-        ``axis``, ``gap_m``, ``trial``, ``n_detected``, ``count_correct``.
+        ``axis``, ``gap_m``, ``trial``, ``n_detected``, ``count_correct``, ``resolved`` (two
+        detections, each object's centroid found within ``match_tolerance``: a merged cluster plus
+        a stray fragment has the right count but is not resolved).
     """
     gaps = np.asarray(gaps_m, dtype=float).ravel()
     if gaps.size == 0 or not np.all(np.isfinite(gaps)) or np.any(gaps < 0):
@@ -79,5 +81,5 @@ def merge_study(gaps_m, *, axes=("x", "y"), n_trials: int = 6, size=(0.12, 0.08,
                 det = localise_objects(res.probabilities, cfg)
                 sc = score_localisation(det, boxes, cfg)
                 rows.append({"axis": axis, "gap_m": float(gap), "trial": trial, "n_detected": sc["n_detected"],
-                             "count_correct": sc["count_correct"]})
+                             "count_correct": sc["count_correct"], "resolved": sc["all_found"]})
     return rows

@@ -109,29 +109,29 @@ def plot_explorations(panels, config):
     return fig
 
 
-def plot_merge_study(frame, cell_size=None):
-    """Fraction of correct object counts vs the gap between two boxes, per axis.
+def plot_merge_study(frame, cell_size=None, column: str = "resolved"):
+    """Fraction of trials resolving both objects (or ``column``) vs the gap between two boxes, per axis.
 
     Parameters
     ----------
     frame : pandas.DataFrame
-        Columns ``axis``, ``gap_m``, ``count_correct`` (:func:`tactile_lib.pretouch.studies.merge_study`).
+        Columns ``axis``, ``gap_m`` and ``column`` (:func:`tactile_lib.pretouch.studies.merge_study`).
     cell_size : (3,) array, optional
         Draws the cell length along x and y for reference, m.
     """
-    for col in ("axis", "gap_m", "count_correct"):
+    for col in ("axis", "gap_m", column):
         if col not in frame.columns:
             raise ValueError(f"frame must have a {col!r} column; it has {list(frame.columns)}")
     fig = _figure((6.0, 3.8))
     ax = fig.add_subplot()
     for k, (axis, grp) in enumerate(frame.groupby("axis")):
-        st = grp.groupby("gap_m")["count_correct"].mean()
+        st = grp.groupby("gap_m")[column].mean()
         line, = ax.plot(st.index * 100, st.values, "o-", label=f"separated along {axis}")
         if cell_size is not None:
             ax.axvline(cell_size[0 if axis == "x" else 1] * 100, color=line.get_color(), ls=":",
                        label=f"cell length along {axis}")
     ax.set_xlabel("gap between the two objects (cm)")
-    ax.set_ylabel("fraction of trials counting 2 objects")
+    ax.set_ylabel(f"fraction of trials: {column.replace('_', ' ')}")
     ax.set_ylim(-0.05, 1.05)
     ax.set_title("Merge limitation of 26-connected clustering")
     ax.grid(alpha=0.3)
