@@ -1,0 +1,258 @@
+"""Recognition protocols of kirby-uskin §IV: six classifiers, three conditions, feature selection
+and leave-one-pose-out generalisation.
+
+* Classifiers (§III-E): k-NN with k = 1, 3, 5; random forest (100 trees, max depth 7); Gaussian naive
+  Bayes; linear SVC — each a scikit-learn :class:`~sklearn.pipeline.Pipeline` with a
+  :class:`~sklearn.preprocessing.StandardScaler`, so scaling is fitted on the training fold only.
+* Accuracy (§IV-A): ``(1 / n_objects) * sum_object (TP + TN)_object / P_object`` — the mean over
+  objects of the fraction of that object's samples classified correctly (balanced accuracy),
+  returned as a fraction in [0, 1] (the paper prints percent).
+* Splits: stratified 70:30, repeated 10 times (:class:`~sklearn.model_selection.StratifiedShuffleSplit`).
+* Feature selection (§V-A): for each Table I feature type, keep shear + normal only if it beats the
+  best single component by more than ``margin`` (10 points); otherwise keep the best single one.
+* Generalisation (§IV-B, Fig. 6): train on four poses, test on the fifth, with confusion matrices.
+
+Everything takes arrays (features, labels, poses); nothing here imports the simulator.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..features.grasp import FeatureSpec, columns_for, feature_types
+from ..runtime import check_rng
+
+__all__ = ["CLASSIFIER_NAMES", "make_classifier", "mean_per_object_accuracy", "split_accuracies",
+           "compare_classifiers", "feature_type_accuracies", "select_feature_variants", "selected_columns",
+           "PoseResult", "leave_one_pose_out", "confusion"]
+
+CLASSIFIER_NAMES: tuple[str, ...] = ("1-NN", "3-NN", "5-NN", "RF", "GNB", "LinearSVC")
+
+
+def make_classifier(name: str, random_state: int | None = None):
+    """A fresh ``StandardScaler -> classifier`` pipeline for one of :data:`CLASSIFIER_NAMES`."""
+    from sklearn.ensemble import RandomForestClassifier
+    from sklearn.naive_bayes import GaussianNB
+    from sklearn.neighbors import KNeighborsClassifier
+    from sklearn.pipeline import Pipeline
+    from sklearn.preprocessing import StandardScaler
+    from sklearn.svm import LinearSVC
+
+    if name.endswith("-NN") and name[:-3] in ("1", "3", "5"):
+        clf = KNeighborsClassifier(n_neighbors=int(name[:-3]))
+    elif name == "RF":
+        clf = RandomForestClassifier(n_estimators=100, max_depth=7, random_state=random_state, n_jobs=1)
+    elif name == "GNB":
+        clf = GaussianNB()
+    elif name == "LinearSVC":
+        clf = LinearSVC(C=1.0, max_iter=5000, random_state=random_state)
+    else:
+        raise ValueError(f"name must be one of {CLASSIFIER_NAMES}; received {name!r}")
+    return Pipeline([("scale", StandardScaler()), ("clf", clf)])
+
+
+def _check_xy(X, y, name_x: str = "X") -> tuple[np.ndarray, np.ndarray]:
+    X = np.asarray(X, dtype=float)
+    y = np.asarray(y)
+    if X.ndim != 2 or X.shape[0] < 2 or X.shape[1] < 1:
+        raise ValueError(f"{name_x} must have shape (n_samples >= 2, n_features >= 1); received {X.shape}")
+    if y.shape != (X.shape[0],):
+        raise ValueError(f"y must have shape ({X.shape[0]},); received {y.shape}")
+    if not np.all(np.isfinite(X)):
+        raise ValueError(f"{name_x} must be finite; it contains NaN or inf (drop invalid procedures first)")
+    return X, y
+
+
+def mean_per_object_accuracy(y_true, y_pred, labels=None) -> float:
+    """kirby-uskin §IV-A accuracy: mean over objects of the fraction of that object's samples that
+    were classified correctly (objects absent from ``y_true`` are skipped). In [0, 1]."""
+    y_true = np.asarray(y_true)
+    y_pred = np.asarray(y_pred)
+    if y_true.shape != y_pred.shape or y_true.ndim != 1 or y_true.size == 0:
+        raise ValueError(f"y_true and y_pred must be equal non-empty 1-D arrays; received {y_true.shape}, {y_pred.shape}")
+    labs = np.unique(y_true) if labels is None else np.asarray(labels)
+    accs = [np.mean(y_pred[y_true == c] == c) for c in labs if np.any(y_true == c)]
+    return float(np.mean(accs))
+
+
+def confusion(y_true, y_pred, n_classes: int) -> np.ndarray:
+    """Row-normalised confusion matrix (rows: true object, columns: predicted), shape (n, n);
+    a row of an object with no samples is all zeros."""
+    m = np.zeros((n_classes, n_classes))
+    np.add.at(m, (np.asarray(y_true, dtype=int), np.asarray(y_pred, dtype=int)), 1.0)
+    s = m.sum(axis=1, keepdims=True)
+    return np.divide(m, s, out=np.zeros_like(m), where=s > 0)
+
+
+def _splits(y, n_splits: int, test_size: float, seed: int):
+    from sklearn.model_selection import StratifiedShuffleSplit
+
+    return StratifiedShuffleSplit(n_splits=n_splits, test_size=test_size, random_state=seed).split(np.zeros(len(y)), y)
+
+
+def split_accuracies(X, y, classifier: str, *, n_splits: int = 10, test_size: float = 0.3, rng=None) -> np.ndarray:
+    """Accuracy (§IV-A) of ``classifier`` over ``n_splits`` stratified ``70:30`` splits, shape (n_splits,)."""
+    X, y = _check_xy(X, y)
+    if not 0 < test_size < 1:
+        raise ValueError(f"test_size must be in (0, 1); received {test_size}")
+    g = check_rng(rng)
+    seed = int(g.integers(2**31 - 1))
+    out = []
+    for k, (tr, te) in enumerate(_splits(y, n_splits, test_size, seed)):
+        model = make_classifier(classifier, random_state=seed + k).fit(X[tr], y[tr])
+        out.append(mean_per_object_accuracy(y[te], model.predict(X[te])))
+    return np.asarray(out)
+
+
+def compare_classifiers(features: dict, y, *, classifiers=CLASSIFIER_NAMES, n_splits: int = 10, rng=None):
+    """Fig. 5: accuracy of every classifier in every condition.
+
+    Parameters
+    ----------
+    features : dict of str to ndarray of shape (n, d)
+        Condition name (``dynamic``, ``short``, ``static``) -> feature matrix.
+    y : ndarray of shape (n,)
+        Object labels.
+
+    Returns
+    -------
+    pandas.DataFrame with columns ``condition``, ``classifier``, ``split``, ``accuracy``. Every
+    classifier sees the same splits within a condition.
+    """
+    import pandas as pd
+
+    g = check_rng(rng)
+    rows = []
+    for cond, X in features.items():
+        seed = int(g.integers(2**31 - 1))
+        for clf in classifiers:
+            accs = split_accuracies(X, y, clf, n_splits=n_splits, rng=seed)
+            rows += [{"condition": cond, "classifier": clf, "split": k, "accuracy": a} for k, a in enumerate(accs)]
+    return pd.DataFrame(rows)
+
+
+def feature_type_accuracies(X, y, specs: list[FeatureSpec], *, classifiers=CLASSIFIER_NAMES, n_splits: int = 10,
+                            rng=None):
+    """Table I: peak (over classifiers) mean accuracy of each feature type alone, per component set.
+
+    Returns
+    -------
+    pandas.DataFrame with columns ``type``, ``variant`` (``S``, ``N``, ``SN`` or ``any``), ``accuracy``
+    (best classifier's mean over splits), ``classifier`` (which one) and ``n_columns``.
+    """
+    import pandas as pd
+
+    X, y = _check_xy(X, y)
+    if len(specs) != X.shape[1]:
+        raise ValueError(f"specs must describe the {X.shape[1]} columns of X; received {len(specs)} specs")
+    g = check_rng(rng)
+    seed = int(g.integers(2**31 - 1))
+    rows = []
+    for t in feature_types(specs):
+        variants = sorted({v for s in specs if s.type == t for v in s.variants})
+        for v in variants:
+            cols = columns_for(specs, t, v)
+            best, who = -1.0, ""
+            for clf in classifiers:
+                acc = float(np.mean(split_accuracies(X[:, cols], y, clf, n_splits=n_splits, rng=seed)))
+                if acc > best:
+                    best, who = acc, clf
+            rows.append({"type": t, "variant": v, "accuracy": best, "classifier": who, "n_columns": len(cols)})
+    return pd.DataFrame(rows)
+
+
+def select_feature_variants(type_accuracies, *, margin: float = 0.10) -> dict[str, str]:
+    """The §V-A rule: for each type keep ``SN`` only if it beats the best of ``S`` and ``N`` by more than
+    ``margin`` (accuracy fraction; 0.10 = 10 points), otherwise the better single component. Types
+    with only one variant keep it. Returns ``{type: variant}``."""
+    if not 0 <= margin < 1:
+        raise ValueError(f"margin must be in [0, 1); received {margin}")
+    out: dict[str, str] = {}
+    for t, grp in type_accuracies.groupby("type", sort=False):
+        acc = dict(zip(grp["variant"], grp["accuracy"]))
+        singles = {v: a for v, a in acc.items() if v in ("S", "N")}
+        if not singles:
+            out[t] = max(acc, key=acc.get)
+        elif "SN" in acc and acc["SN"] > max(singles.values()) + margin:
+            out[t] = "SN"
+        else:
+            out[t] = max(singles, key=singles.get)
+    return out
+
+
+def selected_columns(specs: list[FeatureSpec], selection: dict[str, str]) -> np.ndarray:
+    """Column indices of ``specs`` chosen by ``selection`` (``{type: variant}``), sorted."""
+    cols = [columns_for(specs, t, v) for t, v in selection.items()]
+    if not cols:
+        raise ValueError("selection must name at least one feature type")
+    return np.unique(np.concatenate(cols))
+
+
+@dataclass(frozen=True)
+class PoseResult:
+    """One fold of the leave-one-pose-out test (Fig. 6).
+
+    Attributes
+    ----------
+    pose : int
+        The held-out pose (-1: all poses, a stratified 70:30 split).
+    accuracy : float
+        Mean per-object accuracy on the test samples.
+    confusion : ndarray of shape (n_objects, n_objects)
+        Row-normalised confusion matrix.
+    train_index, test_index : ndarray of int
+        Sample indices used for training / testing.
+    """
+
+    pose: int
+    accuracy: float
+    confusion: np.ndarray
+    train_index: np.ndarray
+    test_index: np.ndarray
+
+
+def leave_one_pose_out(X, y, pose, *, classifier: str = "RF", include_all: bool = True, rng=None) -> list[PoseResult]:
+    """Train on all poses but one, test on that one, for every pose (kirby-uskin §IV-B, Fig. 6).
+
+    Parameters
+    ----------
+    X : ndarray of shape (n, d)
+    y : ndarray of shape (n,)
+        Integer object labels 0 ... n_objects - 1.
+    pose : ndarray of shape (n,)
+        Pose of each sample.
+    include_all : bool
+        Also add the "all poses" panel (pose -1): a stratified 70:30 split over every pose.
+
+    Raises
+    ------
+    ValueError
+        If a held-out pose leaves no training data, or fewer than two poses exist.
+    """
+    X, y = _check_xy(X, y)
+    pose = np.asarray(pose)
+    if pose.shape != y.shape:
+        raise ValueError(f"pose must have shape {y.shape}; received {pose.shape}")
+    poses = np.unique(pose)
+    if poses.size < 2:
+        raise ValueError(f"leave-one-pose-out needs at least two poses; received {poses.tolist()}")
+    n_obj = int(np.max(y)) + 1
+    g = check_rng(rng)
+    out = []
+    for p in poses:
+        te = np.flatnonzero(pose == p)
+        tr = np.flatnonzero(pose != p)
+        assert not np.any(pose[tr] == p)
+        seed = int(g.integers(2**31 - 1))
+        model = make_classifier(classifier, random_state=seed).fit(X[tr], y[tr])
+        pred = model.predict(X[te])
+        out.append(PoseResult(int(p), mean_per_object_accuracy(y[te], pred), confusion(y[te], pred, n_obj), tr, te))
+    if include_all:
+        seed = int(g.integers(2**31 - 1))
+        tr, te = next(iter(_splits(y, 1, 0.3, seed)))
+        model = make_classifier(classifier, random_state=seed).fit(X[tr], y[tr])
+        pred = model.predict(X[te])
+        out.append(PoseResult(-1, mean_per_object_accuracy(y[te], pred), confusion(y[te], pred, n_obj), tr, te))
+    return out
