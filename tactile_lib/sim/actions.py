@@ -109,7 +109,7 @@ class ActionConfig:
     force_rate: float = 100.0
     time_step: float = 0.002
     solver_iterations: int = 20
-    offset_fraction: float = 0.15
+    offset_fraction: float = 0.08
     tilt_sd: float = math.radians(0.5)
     stiffness_sd: float = 0.12
     gain_sd: float = 0.05

@@ -120,11 +120,13 @@ def _var(base: str, **changes) -> Material:
 # --------------------------------------------------------------------------- kaboli-ral (9)
 
 KABOLI_RAL_OBJECTS: tuple[ObjectSpec, ...] = (
-    ObjectSpec("sponge", (0.14, 0.09, 0.045), "box", _var("polyurethane_foam", name="sponge"),
-               "kitchen sponge: soft open-cell foam, coarse irregular pores, thermal insulator"),
+    ObjectSpec("sponge", (0.14, 0.09, 0.045), "box",
+               _var("polyurethane_foam", name="sponge", effusivity_override=300.0),
+               "kitchen sponge: soft open-cell foam, coarse irregular pores; slightly damp, so the water in "
+               "its pores raises its effusivity well above a dry foam's"),
     ObjectSpec("soft_sponge", (0.15, 0.10, 0.05), "box", _var("polyurethane_foam_soft", name="soft_sponge"),
                "very soft bath sponge: softer and finer-pored than the sponge"),
-    ObjectSpec("toy_block", (0.12, 0.12, 0.06), "cross", _var("eva_foam", name="toy_block"),
+    ObjectSpec("toy_block", (0.12, 0.12, 0.06), "cross", _var("eva_foam", name="toy_block", density=60.0),
                "cross-shaped EVA-foam toy block: between the sponges and the rigid objects in stiffness"),
     ObjectSpec("toolbox", (0.30, 0.16, 0.12), "box", _var("abs_plastic", name="toolbox"),
                "ABS toolbox lid: rigid, smooth (confusable with the detergent by texture)"),
@@ -141,9 +143,9 @@ KABOLI_RAL_OBJECTS: tuple[ObjectSpec, ...] = (
                _var("cardboard", name="cardboard_box", texture=(25e-6, 1.5e-3, 4.0e-3, 8e-6)),
                "corrugated cardboard box: irregular paper fibre roughness over the 4-mm flutes"),
     ObjectSpec("plastic_cross", (0.14, 0.14, 0.05), "cross",
-               _var("hdpe_plastic", name="plastic_cross", thermal_conductivity=0.22, density=900.0,
-                    texture=(3e-6, 1.0e-3, 1.0e-3, 18e-6)),
-               "cross-shaped polypropylene part with fine regular ribs (1 mm period)"),
+               _var("hdpe_plastic", name="plastic_cross", thermal_conductivity=0.35, density=1400.0,
+                    specific_heat=1500.0, texture=(3e-6, 1.0e-3, 1.0e-3, 18e-6)),
+               "cross-shaped glass-fibre reinforced nylon part with fine regular ribs (1 mm period)"),
 )
 
 # --------------------------------------------------------------------------- kaboli-attl (21 + 7)

@@ -461,13 +461,13 @@ class ThermalConfig:
     """
 
     ambient: float = 24.0
-    ambient_sd: float = 0.4
+    ambient_sd: float = 0.1
     self_heating: float = 8.0
-    self_heating_sd: float = 0.3
+    self_heating_sd: float = 0.05
     areal_capacity: float = 2250.0
     recovery_tau: float = 8.0
     contact_resistance: float = 1.0e-3
-    contact_resistance_sd: float = 0.2
+    contact_resistance_sd: float = 0.15
     bandwidth: float = skin_spec.BANDWIDTH_HZ["temperature"]
     sample_rate: float = 10.0
     noise_c: float = 0.02
