@@ -241,6 +241,8 @@ class _Scene:
         self.g = g
         self.world = World(WorldConfig(time_step=cfg.time_step, solver_iterations=cfg.solver_iterations), rng=g)
         w = self.world
+        # pyramid (not cone) friction: 1.7× faster steps while sliding, the same normal forces
+        w.call("setPhysicsEngineParameter", enableConeFriction=0)
         create_table(w)
         self.centre = np.array([0.55, 0.32])
         self.top = spec.height
