@@ -206,7 +206,10 @@ class ATLPP(BaseEstimator):
         :meth:`should_stop` is True when the mean competence has not improved by ``tol`` for
         this many steps.
     gp_params : dict or None
-        Extra parameters of each :class:`~tactile_lib.active.gp.OneVsAllGPC` (e.g. grids).
+        Extra parameters of every :class:`~tactile_lib.active.gp.OneVsAllGPC` (e.g. grids).
+    property_gp_params : dict property -> dict, or None
+        Per-property overrides of ``gp_params`` (e.g. ``{"thermal": {"standardize": False}}`` to
+        keep the PCA components' relative variances).
     random_state : None, int or Generator
         Resolved in :meth:`fit` with :func:`tactile_lib.runtime.check_rng`.
 
@@ -225,13 +228,14 @@ class ATLPP(BaseEstimator):
     """
 
     def __init__(self, strategy="competence", epsilon=0.1, reselect_every=10, tol=1e-3, patience=10,
-                 gp_params=None, random_state=None):
+                 gp_params=None, property_gp_params=None, random_state=None):
         self.strategy = strategy
         self.epsilon = epsilon
         self.reselect_every = reselect_every
         self.tol = tol
         self.patience = patience
         self.gp_params = gp_params
+        self.property_gp_params = property_gp_params
         self.random_state = random_state
 
     # ------------------------------------------------------------------ helpers
@@ -244,6 +248,7 @@ class ATLPP(BaseEstimator):
 
     def _fit_property(self, k: str, reselect: bool) -> None:
         params = dict(self.gp_params or {})
+        params.update((self.property_gp_params or {}).get(k, {}))
         hp = self.hyperparameters_.get(k)
         if hp is not None and not reselect:
             params.update(amplitude=hp[0], length_scale=hp[1])
@@ -503,7 +508,7 @@ def _prepare(features, train, test, transformers):
 
 def learning_curves(features, *, properties: Sequence[str] | None = None, n_steps: int = 60,
                     strategies: Sequence[str] = ("competence", "uniform", "random"), n_test: int = 10,
-                    epsilon: float = 0.1, reselect_every: int = 10, transformers=None, rng=None,
+                    epsilon: float = 0.1, reselect_every: int = 10, transformers=None, property_gp_params=None, rng=None,
                     repetition: int = 0, labels=None) -> list[dict]:
     """One repetition of the Fig. 7 study: test accuracy vs collected samples for each strategy.
 
@@ -520,6 +525,8 @@ def learning_curves(features, *, properties: Sequence[str] | None = None, n_step
     n_test : held-out trials per object (per property)
     transformers : dict property -> unfitted scikit-learn transformer, optional
         Fitted on the training pool of this repetition only (e.g. thermal PCA to 10-D).
+    property_gp_params : dict property -> dict, optional
+        Per-property GP parameters (see :class:`ATLPP`).
     labels : ndarray (n_objects,), object names (default 0..n_objects-1)
 
     Returns
@@ -547,7 +554,8 @@ def learning_curves(features, *, properties: Sequence[str] | None = None, n_step
     rows = []
     for name, g in zip(strategies, g_strat):
         oracle = TrialOracle(data, pool, rng=g)
-        learner = ATLPP(strategy=name, epsilon=epsilon, reselect_every=reselect_every, random_state=g).fit(X0, y0)
+        learner = ATLPP(strategy=name, epsilon=epsilon, reselect_every=reselect_every,
+                        property_gp_params=property_gp_params, random_state=g).fit(X0, y0)
         stopped = None
         # cached per-property test log-probabilities: only the refitted property changes per step
         logp = {k: np.log(np.maximum(learner.models_[k].predict_proba(Xtest[k]), 1e-300)) for k in props}

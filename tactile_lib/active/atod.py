@@ -324,7 +324,7 @@ class ATOD(BaseEstimator):
 
 def discrimination_curves(features, *, n_learning_steps: int = 60, max_actions: int = 5, n_test: int = 10,
                           strategies: Sequence[str] = ("confusion", "random"), epsilon: float = 0.1,
-                          reselect_every: int = 10, transformers=None, rng=None, repetition: int = 0,
+                          reselect_every: int = 10, transformers=None, property_gp_params=None, rng=None, repetition: int = 0,
                           labels=None, return_models: bool = False):
     """One repetition of the Fig. 8d study.
 
@@ -349,7 +349,8 @@ def discrimination_curves(features, *, n_learning_steps: int = 60, max_actions: 
     data = _prepare(features, train, test, transformers)
     init_pick = train[np.arange(n_obj), g_split.integers(train.shape[1], size=n_obj)]
     pool = np.stack([np.setdiff1d(train[c], [init_pick[c]]) for c in range(n_obj)])
-    learner = ATLPP(epsilon=epsilon, reselect_every=reselect_every, random_state=g_learn).fit(
+    learner = ATLPP(epsilon=epsilon, reselect_every=reselect_every,
+                        property_gp_params=property_gp_params, random_state=g_learn).fit(
         {k: data[k][np.arange(n_obj), init_pick] for k in props}, {k: labels.copy() for k in props})
     oracle = TrialOracle(data, pool, rng=g_learn)
     for _ in range(n_learning_steps):

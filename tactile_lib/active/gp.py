@@ -43,9 +43,10 @@ _LAMBDAS = np.array([0.41, 0.4, 0.37, 0.44, 0.39])[:, None, None]
 _COEFS = np.array([-1854.8214151, 3516.89893646, 221.29346712, 128.12323805, -2010.49422654])[:, None, None]
 
 #: kernel amplitudes (latent variances) searched when none is given.
-DEFAULT_AMPLITUDE_GRID: tuple[float, ...] = (1.0, 4.0, 16.0, 64.0)
-#: RBF length scales searched, in units of sqrt(n_features) standardised units.
-DEFAULT_LENGTH_SCALE_FACTORS: tuple[float, ...] = (0.35, 0.7, 1.4, 2.8)
+DEFAULT_AMPLITUDE_GRID: tuple[float, ...] = (4.0, 16.0, 64.0, 256.0)
+#: RBF length scales searched, in units of the training data's RMS spread ``sqrt(sum_j var(x_j))``
+#: (``sqrt(n_features)`` for standardised features).
+DEFAULT_LENGTH_SCALE_FACTORS: tuple[float, ...] = (0.1, 0.2, 0.35, 0.7, 1.4, 2.8)
 #: hyperparameters used when there are too few samples to select them (see ``min_per_class``).
 FALLBACK_AMPLITUDE: float = 16.0
 
@@ -148,7 +149,8 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
     amplitude_grid : sequence of float or None
         Amplitudes searched (default :data:`DEFAULT_AMPLITUDE_GRID`).
     length_scale_grid : sequence of float or None
-        Length scales searched; default ``sqrt(n_features) *`` :data:`DEFAULT_LENGTH_SCALE_FACTORS`.
+        Length scales searched; default: the RMS spread of the (scaled) training features times
+        :data:`DEFAULT_LENGTH_SCALE_FACTORS`.
     standardize : bool
         Standardise features with the training mean and standard deviation (zero spread → 1).
     max_iter : int
@@ -156,8 +158,8 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
     min_per_class : float
         Grid selection needs on average this many samples per class; with fewer (AT-LPP starts
         from one per object) the marginal likelihood is flat and favours an uninformative model,
-        so the fallback ``amplitude = FALLBACK_AMPLITUDE``, ``length_scale = sqrt(n_features)``
-        is used instead (``selected_`` is False).
+        so the fallback ``amplitude = FALLBACK_AMPLITUDE``, ``length_scale`` = the RMS spread of
+        the scaled features is used instead (``selected_`` is False).
 
     Attributes
     ----------
@@ -224,6 +226,8 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
             self.scale_ = np.ones(X.shape[1])
         Xs = (X - self.mean_) / self.scale_
         self.X_train_ = Xs
+        spread = float(np.sqrt(Xs.var(0).sum()))
+        spread = spread if spread > 0 else 1.0
         if classes.size == 2:
             Y = (y_idx == 1).astype(float)[None, :]
         else:
@@ -237,13 +241,13 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
             self.grid_scores_ = None
             self.selected_ = False
         elif X.shape[0] < float(self.min_per_class) * classes.size:
-            amp, ls = FALLBACK_AMPLITUDE, float(np.sqrt(X.shape[1]))
+            amp, ls = FALLBACK_AMPLITUDE, spread
             self.grid_scores_ = None
             self.selected_ = False
         else:
             amps = np.asarray(self.amplitude_grid if self.amplitude_grid is not None else DEFAULT_AMPLITUDE_GRID, float)
             lss = (np.asarray(self.length_scale_grid, float) if self.length_scale_grid is not None
-                   else np.sqrt(X.shape[1]) * np.asarray(DEFAULT_LENGTH_SCALE_FACTORS))
+                   else spread * np.asarray(DEFAULT_LENGTH_SCALE_FACTORS))
             if amps.ndim != 1 or lss.ndim != 1 or amps.size == 0 or lss.size == 0 or np.any(amps <= 0) or np.any(lss <= 0):
                 raise ValueError("amplitude_grid and length_scale_grid must be non-empty 1-D sequences of positive values")
             scores = np.empty((amps.size, lss.size))
