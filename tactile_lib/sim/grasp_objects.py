@@ -9,7 +9,7 @@ coefficient and contact compliance. Values are engineering estimates, not measur
 object         geometry                                          mass kg  mu     k N/m
 ============== ================================================ ======== ====== =========
 metal_box      box 60 x 90 x 40 mm (tea tin)                     0.20     0.40   5e4
-teddy_bear     8 spheres: body, head, ears, arms, legs (~95 mm)    0.10     0.90   6e2
+teddy_bear     8 spheres: body, head, ears, arms, legs (~95 mm)    0.10     0.90   1.5e3
 tennis_ball    sphere r = 33.5 mm (felt)                          0.058    0.80   4e3
 lego_duplo     box 32 x 64 x 24 mm (2 x 4 brick)                  0.024    0.45   3e4
 screwdriver    handle cyl. r 14 mm x 100 mm + shaft r 3 mm        0.12     0.45   2e4
@@ -92,8 +92,8 @@ OBJECTS: tuple[GraspObject, ...] = (
                                ("sphere", (0.008,), (-0.017, 0, 0.068), (0, 0, 0)),
                                ("sphere", (0.013,), (0.03, 0.012, 0.012), (0, 0, 0)),
                                ("sphere", (0.013,), (-0.03, 0.012, 0.012), (0, 0, 0)),
-                               ("sphere", (0.014,), (0.017, 0.022, -0.026), (0, 0, 0)),
-                               ("sphere", (0.014,), (-0.017, 0.022, -0.026), (0, 0, 0))), 0.10, 0.90, 6e2, 20.0,
+                               ("sphere", (0.014,), (0.017, 0.022, -0.018), (0, 0, 0)),
+                               ("sphere", (0.014,), (-0.017, 0.022, -0.018), (0, 0, 0))), 0.10, 0.90, 1.5e3, 20.0,
                 rest_rpy=((0, 0, 0), (0, 0, _H), (0, 0, np.pi), (0, 0, -_H), (_H, 0, 0))),
     GraspObject("tennis_ball", (("sphere", (0.0335,), (0, 0, 0), (0, 0, 0)),), 0.058, 0.80, 4e3, 15.0),
     GraspObject("lego_duplo", (("box", (0.016, 0.032, 0.012), (0, 0, 0), (0, 0, 0)),), 0.024, 0.45, 3e4, 20.0,

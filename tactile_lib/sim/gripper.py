@@ -21,8 +21,10 @@ Shake & Place         11 - 30     roll back, shake (2.5 Hz, 2 cm sideways, 1 cm 
 ===================== =========== ================================================================
 
 The recording stops when neither jaw has touched the object for 0.1 s (a drop, or the release).
-Physics runs at ``physics_substeps`` x 180 Hz (540 Hz by default; pybullet's default 240 Hz is
-stable for these masses, so 540 Hz is a safe margin at a third of the cost of 1 kHz).
+Physics runs at ``physics_substeps`` x 180 Hz (360 Hz by default, 10 solver iterations): pybullet's
+own default of 240 Hz is stable for these masses and the soft contacts, and 360 Hz keeps two physics
+steps per sensor frame at about a third of the cost of 1 kHz — what lets the 750 procedures be
+generated in minutes. ``physics_substeps=3`` (540 Hz) gives the same qualitative behaviour.
 """
 
 from __future__ import annotations
@@ -90,7 +92,7 @@ class ProcedureConfig:
     duration : float
         Total procedure time from first contact, s (paper: 30 s).
     physics_substeps : int
-        Physics steps per sensor frame (3 -> 540 Hz physics for the 180 Hz sensor).
+        Physics steps per sensor frame (2 -> 360 Hz physics for the 180 Hz sensor).
     lift, raise_height : float
         Heights of the Pick & Lift and Raise motions, m.
     roll : float
@@ -258,7 +260,7 @@ def run_procedure(
         plane = world.call("createCollisionShape", p.GEOM_PLANE)
         world.call("createMultiBody", 0, plane)
         body = spawn_object(world, obj, rest, 0.0)
-        world.step(int(0.1 / world.config.time_step))
+        world.step(int(0.3 / world.config.time_step))  # let the object settle (teddy, marble net)
         lo, hi = world.call("getAABB", body)
         centre = (np.asarray(lo) + np.asarray(hi)) / 2
         yaw = yaw0 + var["dyaw"]
