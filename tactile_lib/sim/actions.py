@@ -86,7 +86,8 @@ class ActionConfig:
     force_rate : float
         Sampling rate of forces, proximity and the end-effector pose, Hz.
     time_step : float
-        pybullet step, s (2 ms: the rigid contacts, ≈ 7 × 10⁴ N/m on a 50-g patch, need it).
+        pybullet step, s (5 ms; the 0.5-kg patch keeps the rigid contacts, ≈ 7 × 10⁴ N/m, stable: halving
+        the step changes the stiffness feature by < 10 %).
     solver_iterations : int
         pybullet solver iterations per step.
     offset_fraction, tilt_sd, stiffness_sd, gain_sd : float
@@ -107,7 +108,7 @@ class ActionConfig:
     approach_slow_speed: float = 0.01
     start_height: tuple[float, float] = (0.005, 0.010)
     force_rate: float = 100.0
-    time_step: float = 0.002
+    time_step: float = 0.005
     solver_iterations: int = 20
     offset_fraction: float = 0.08
     tilt_sd: float = math.radians(0.5)

@@ -35,7 +35,8 @@ class SkinConfig:
     dome_radius : float
         Radius of each cell's contact dome, m.
     mass : float
-        Patch (and flange) mass, kg.
+        Patch (and flange) mass, kg (0.5 kg: with pybullet's 5-ms step a lighter body makes the stiff
+        skin–object contacts numerically soft).
     max_force : float
         Largest force the driving constraint applies, N.
     proximity_range : float
@@ -43,7 +44,7 @@ class SkinConfig:
     """
 
     dome_radius: float = 0.02
-    mass: float = 0.05
+    mass: float = 0.5
     max_force: float = 500.0
     proximity_range: float = skin_spec.PROXIMITY_RANGE_M[1]
 
