@@ -131,3 +131,17 @@ def test_bad_inputs():
         leave_one_pose_out(X, y, np.zeros_like(pose))
     with pytest.raises(ValueError, match="test_size"):
         split_accuracies(X, y, "GNB", test_size=1.5)
+
+
+def test_forest_predictor_matches_sklearn():
+    from tactile_lib.recognition import ForestPredictor
+
+    X, y, _ = toy(n_obj=3, n_pose=2, n_rep=6, sep=1.0)
+    model = make_classifier("RF", random_state=0).fit(X[::2], y[::2])
+    fast = ForestPredictor(model)
+    assert np.array_equal(fast.predict(X[1::2]), model.predict(X[1::2]))
+    assert np.allclose(fast.predict_proba(X[1::2]), model.predict_proba(X[1::2]))
+    with pytest.raises(ValueError, match="shape"):
+        fast.predict(X[:, :2])
+    with pytest.raises(ValueError, match="fitted"):
+        ForestPredictor(make_classifier("RF"))

@@ -6,6 +6,7 @@ See :mod:`tactile_lib.recognition.protocols`.
 
 from .protocols import (
     CLASSIFIER_NAMES,
+    ForestPredictor,
     PoseResult,
     compare_classifiers,
     confusion,
@@ -20,6 +21,7 @@ from .protocols import (
 
 __all__ = [
     "CLASSIFIER_NAMES",
+    "ForestPredictor",
     "PoseResult",
     "compare_classifiers",
     "confusion",

@@ -29,7 +29,7 @@ def _procedure_30s(rng) -> np.ndarray:
 def benchmarks(quick: bool) -> list[BenchResult]:
     """Return this chapter's benchmark figures (``quick``: fewer repeats, 2 simulated procedures)."""
     from ..features.grasp import grasp_features
-    from ..recognition import make_classifier
+    from ..recognition import ForestPredictor, make_classifier
 
     rng = np.random.default_rng(0)
     x = _procedure_30s(rng)
@@ -42,8 +42,12 @@ def benchmarks(quick: bool) -> list[BenchResult]:
     model = make_classifier("RF", random_state=0).fit(X, y)
     one = X[:1]
     t_pred = timeit(lambda: model.predict(one), repeat=5 if quick else 20)
-    out.append(BenchResult("RF prediction latency, one procedure", t_pred * 1e3, "ms", 2.0, False,
-                           "paper 2 ms"))
+    fast = ForestPredictor(model)
+    t_fast = timeit(lambda: fast.predict(one), repeat=5 if quick else 20, number=10)
+    out.append(BenchResult("RF prediction latency, one procedure (ForestPredictor)", t_fast * 1e3, "ms", 2.0,
+                           False, "paper 2 ms"))
+    out.append(BenchResult("RF prediction latency, one procedure (sklearn predict)", t_pred * 1e3, "ms", 2.0,
+                           False, "paper 2 ms"))
     from ..sim.gripper import run_procedure
     from ..sim.grasp_objects import OBJECT_NAMES
 

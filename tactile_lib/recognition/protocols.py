@@ -26,7 +26,7 @@ from ..runtime import check_rng
 
 __all__ = ["CLASSIFIER_NAMES", "make_classifier", "mean_per_object_accuracy", "split_accuracies",
            "compare_classifiers", "feature_type_accuracies", "select_feature_variants", "selected_columns",
-           "PoseResult", "leave_one_pose_out", "confusion"]
+           "PoseResult", "leave_one_pose_out", "confusion", "ForestPredictor"]
 
 CLASSIFIER_NAMES: tuple[str, ...] = ("1-NN", "3-NN", "5-NN", "RF", "GNB", "LinearSVC")
 
@@ -256,3 +256,65 @@ def leave_one_pose_out(X, y, pose, *, classifier: str = "RF", include_all: bool 
         pred = model.predict(X[te])
         out.append(PoseResult(-1, mean_per_object_accuracy(y[te], pred), confusion(y[te], pred, n_obj), tr, te))
     return out
+
+
+class ForestPredictor:
+    """A fitted ``StandardScaler -> RandomForestClassifier`` pipeline compiled to numpy arrays, for
+    low-latency prediction of a few samples (scikit-learn's per-tree dispatch costs ~4 ms for one
+    sample with 100 trees; this evaluates all trees at once, level by level).
+
+    Parameters
+    ----------
+    pipeline : sklearn Pipeline
+        As returned by ``make_classifier("RF").fit(...)``.
+
+    ``predict`` gives the same labels as ``pipeline.predict`` (ties aside: both average the trees'
+    class fractions and take the first maximum).
+    """
+
+    def __init__(self, pipeline) -> None:
+        scaler = pipeline.named_steps["scale"]
+        forest = pipeline.named_steps["clf"]
+        if not hasattr(forest, "estimators_"):
+            raise ValueError("pipeline must hold a fitted RandomForestClassifier (call fit first)")
+        self.mean_ = np.asarray(scaler.mean_, dtype=float)
+        self.scale_ = np.asarray(scaler.scale_, dtype=float)
+        self.classes_ = forest.classes_
+        trees = [e.tree_ for e in forest.estimators_]
+        n_nodes = max(t.node_count for t in trees)
+        n_cls = len(self.classes_)
+        T = len(trees)
+        self.left_ = np.zeros((T, n_nodes), dtype=np.int64)
+        self.right_ = np.zeros((T, n_nodes), dtype=np.int64)
+        self.feature_ = np.zeros((T, n_nodes), dtype=np.int64)
+        self.threshold_ = np.zeros((T, n_nodes))
+        self.value_ = np.zeros((T, n_nodes, n_cls))
+        self.depth_ = max(e.get_depth() for e in forest.estimators_)
+        for i, t in enumerate(trees):
+            n = t.node_count
+            leaf = t.children_left[:n] < 0
+            self.left_[i, :n] = np.where(leaf, np.arange(n), t.children_left[:n])
+            self.right_[i, :n] = np.where(leaf, np.arange(n), t.children_right[:n])
+            self.feature_[i, :n] = np.where(leaf, 0, t.feature[:n])
+            self.threshold_[i, :n] = t.threshold[:n]
+            v = t.value[:n, 0, :]
+            self.value_[i, :n] = v / np.maximum(v.sum(axis=1, keepdims=True), 1e-300)
+
+    def predict_proba(self, X) -> np.ndarray:
+        """Class probabilities, shape (n_samples, n_classes)."""
+        X = np.asarray(X, dtype=float)
+        if X.ndim != 2 or X.shape[1] != self.mean_.shape[0]:
+            raise ValueError(f"X must have shape (n, {self.mean_.shape[0]}); received {X.shape}")
+        Z = ((X - self.mean_) / self.scale_).astype(np.float32).astype(float)    # trees split float32
+        n_t = self.left_.shape[0]
+        tix = np.arange(n_t)[:, None]
+        node = np.zeros((n_t, Z.shape[0]), dtype=np.int64)
+        for _ in range(self.depth_):
+            f = self.feature_[tix, node]
+            go_left = Z[np.arange(Z.shape[0])[None, :], f] <= self.threshold_[tix, node]
+            node = np.where(go_left, self.left_[tix, node], self.right_[tix, node])
+        return self.value_[tix, node].mean(axis=0)
+
+    def predict(self, X) -> np.ndarray:
+        """Labels, shape (n_samples,)."""
+        return self.classes_[np.argmax(self.predict_proba(X), axis=1)]
