@@ -131,7 +131,7 @@ KABOLI_RAL_OBJECTS: tuple[ObjectSpec, ...] = (
     ObjectSpec("toolbox", (0.30, 0.16, 0.12), "box", _var("abs_plastic", name="toolbox"),
                "ABS toolbox lid: rigid, smooth (confusable with the detergent by texture)"),
     ObjectSpec("tableware_detergent", (0.10, 0.06, 0.20), "box",
-               _var("hdpe_plastic", name="tableware_detergent", stiffness=6e4, effusivity_override=1100.0),
+               _var("hdpe_plastic", name="tableware_detergent", stiffness=1.5e5, effusivity_override=1100.0),
                "liquid-filled HDPE bottle: smooth like the toolbox; the liquid behind the thin wall raises "
                "its effective effusivity (≈ 1100 vs ≈ 500 W·s^½/(m²·K))"),
     ObjectSpec("glass_triangle", (0.14, 0.12, 0.05), "triangle", _var("glass", name="glass_triangle"),
@@ -140,8 +140,9 @@ KABOLI_RAL_OBJECTS: tuple[ObjectSpec, ...] = (
                _var("steel", name="metal_heart", texture=(1.5e-6, 1.0e-3, 2.0e-3, 6e-6)),
                "heart-shaped steel tin with a regular embossed pattern (2 mm period): highest effusivity"),
     ObjectSpec("cardboard_box", (0.22, 0.16, 0.10), "box",
-               _var("cardboard", name="cardboard_box", texture=(25e-6, 1.5e-3, 4.0e-3, 8e-6)),
-               "corrugated cardboard box: irregular paper fibre roughness over the 4-mm flutes"),
+               _var("cardboard", name="cardboard_box", stiffness=1.5e5, texture=(25e-6, 1.5e-3, 4.0e-3, 8e-6)),
+               "corrugated cardboard box, full (its lid rests on the contents): irregular paper fibre "
+               "roughness over the 4-mm flutes"),
     ObjectSpec("plastic_cross", (0.14, 0.14, 0.05), "cross",
                _var("hdpe_plastic", name="plastic_cross", thermal_conductivity=0.35, density=1400.0,
                     specific_heat=1500.0, texture=(3e-6, 1.0e-3, 1.0e-3, 18e-6)),
