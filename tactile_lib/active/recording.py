@@ -33,10 +33,11 @@ def learning_blueprint():
 
 
 def discrimination_blueprint():
-    """rerun blueprint for notebook 04: posterior bars, MAP probability, chosen actions."""
+    """rerun blueprint for notebook 04: located objects, posterior bars, MAP probability, chosen actions."""
     import rerun.blueprint as rrb
 
     return rrb.Blueprint(rrb.Horizontal(
+        rrb.Spatial3DView(origin="world", name="located objects"),
         rrb.BarChartView(origin="learning/posterior", name="posterior p(c | z)"),
         rrb.Vertical(
             rrb.TimeSeriesView(origin="learning/map_probability", name="MAP probability"),
