@@ -174,3 +174,18 @@ def test_bad_inputs():
         check_readings([["a"]])
     with pytest.raises(ValueError, match="phase_edges"):
         GraspFeatureConfig(phase_edges=(11.0, 3.0))
+
+
+def test_chapter_graders_agree_with_the_library():
+    import tactile_lib.graders.ch07  # noqa: F401
+    from tactile_lib.exercises import check
+    from tactile_lib.recognition import mean_per_object_accuracy
+
+    x = np.zeros((1, 18, 3))
+    x[0, 0] = [0.6, 0.8, 2.0]
+    f5 = feats(x, "static")["f5(w2)"]
+    assert "correct" in check("07.1", f5) and "not yet" in check("07.1", f5 + 1)
+    assert "correct" in check("07.2", mean_per_object_accuracy([0, 0, 0, 1], [0, 0, 1, 1]))
+    assert "correct" in check("07.3", "S") and "not yet" in check("07.3", "SN")
+    n_pick = int(np.sum(window_phases(60, 90, 180.0) == 0)) * 90
+    assert "correct" in check("07.4", n_pick)

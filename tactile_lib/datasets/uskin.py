@@ -36,7 +36,7 @@ from ..runtime import check_rng
 from . import save_dataset
 
 __all__ = ["RecordedProcedure", "procedure_features", "features_table", "generate_uskin_dataset",
-           "read_hdf5", "write_hdf5", "drop_invalid_frames", "DATASET_NAME", "RAW_KEEP",
+           "read_hdf5", "write_hdf5", "drop_invalid_frames", "main", "DATASET_NAME", "RAW_KEEP",
            "N_POSES", "N_GRASPS"]
 
 DATASET_NAME = "kirby_uskin"
@@ -220,6 +220,13 @@ def generate_uskin_dataset(*, seed: int = 7, n_grasps: int = N_GRASPS, n_poses: 
                      description=__doc__.split("Interop")[0].strip())
     arrays["generation_seconds"] = np.asarray(seconds)
     return arrays
+
+
+def main() -> None:
+    """Regenerate ``datasets/kirby_uskin`` (``tactile-workbook datasets kirby_uskin``)."""
+    a = generate_uskin_dataset(progress=True)
+    print(f"kirby_uskin: {a['object'].shape[0]} procedures, {int(a['valid'].sum())} valid, "
+          f"generated in {float(a['generation_seconds']):.0f} s")
 
 
 # ----------------------------------------------------------------------------------------- HDF5

@@ -213,8 +213,8 @@ def check_readings(readings, rate=None, *, name: str = "readings") -> np.ndarray
         raise TypeError(f"{name} must be a numeric array of shape (T, 18, 3); received {type(readings).__name__}") from None
     if x.ndim != 3 or x.shape[1:] != (18, 3) or x.shape[0] < 1:
         raise ValueError(f"{name} must have shape (T, 18, 3) with T >= 1; received shape {x.shape}")
-    bad = ~np.all(np.isfinite(x), axis=(1, 2))
-    if bad.any():
+    bad = None if np.isfinite(x.sum()) else ~np.all(np.isfinite(x), axis=(1, 2))
+    if bad is not None and bad.any():
         idx = np.flatnonzero(bad)
         raise ValueError(
             f"{name} has {idx.size} frame(s) with NaN or inf (first: {idx[:5].tolist()}); drop or repair "
@@ -301,10 +301,10 @@ def grasp_features(readings, rate: float = 180.0, *, condition: str = "dynamic",
             f"readings has {T} frames, shorter than one {cfg.window} s window ({n_w} frames at {rate} Hz); "
             "use condition='static' or a longer recording")
     out: list[float] = []
-    xc = np.ascontiguousarray(x.transpose(2, 0, 1))      # (3, T, 18): contiguous reductions
-    flat = xc.reshape(3, -1)
-    w2 = xc.sum(axis=2)                                  # (3, T)
-    w3 = xc.mean(axis=1)                                 # (3, 18)
+    xt = np.ascontiguousarray(x.transpose(2, 1, 0))      # (3, 18, T): long contiguous rows per taxel
+    flat = xt.reshape(3, -1)
+    w2 = xt.sum(axis=1)                                  # (3, T)
+    w3 = xt.mean(axis=2)                                 # (3, 18)
     if condition == "static":
         out += flat.min(axis=1).tolist() + flat.max(axis=1).tolist() + flat.std(axis=1).tolist()
         out += w2[:, 0].tolist()
@@ -317,14 +317,14 @@ def grasp_features(readings, rate: float = 180.0, *, condition: str = "dynamic",
     out.append(_ratio(w2[2, t_max], float(np.hypot(w2[0, t_max], w2[1, t_max]))))  # f5
     f6, f7 = _shear_correlation(x[t_max], cfg)
     out += f6 + f7
-    compressed = xc[2] > cfg.compress_threshold                                      # (T, 18)
-    out.append(float(compressed[t_max].sum()))                                       # f12
+    compressed = xt[2] > cfg.compress_threshold                                      # (18, T)
+    out.append(float(compressed[:, t_max].sum()))                                    # f12
     if condition == "static":
         return np.asarray(out, dtype=float)
     n_win = T // n_w
-    xw = xc[:, : n_win * n_w].reshape(3, n_win, n_w, 18)
-    w4 = np.einsum("cwnp,cwnp->cwp", xw, xw) / n_w                                   # (3, n_win, 18)
-    w4_mean_taxel = w4.mean(axis=2)                                                  # (3, n_win)
+    xw = xt[:, :, : n_win * n_w].reshape(3, 18, n_win, n_w)
+    w4 = np.einsum("cpwn,cpwn->cpw", xw, xw) / n_w                                   # (3, 18, n_win)
+    w4_mean_taxel = w4.mean(axis=1)                                                  # (3, n_win)
     if condition == "dynamic":
         ph = window_phases(n_win, n_w, rate, cfg.phase_edges)
         groups = [ph == k for k in range(3)]
@@ -332,22 +332,27 @@ def grasp_features(readings, rate: float = 180.0, *, condition: str = "dynamic",
         groups = [np.ones(n_win, dtype=bool)]
     for sel in groups:
         if sel.any():
-            out += w4[:, sel].mean(axis=(1, 2)).tolist() + w4_mean_taxel[:, sel].std(axis=1).tolist()
+            out += w4[:, :, sel].mean(axis=(1, 2)).tolist() + w4_mean_taxel[:, sel].std(axis=1).tolist()
         else:
             out += [0.0] * 6
     tol = cfg.change_tolerance
-    dmax = np.abs(np.diff(xc, axis=1)).max(axis=2) if T > 1 else np.zeros((3, 0))    # (3, T-1)
+    if T > 1:
+        d = xt[:, :, 1:] - xt[:, :, :-1]
+        np.abs(d, out=d)
+        dmax = d.max(axis=1)                                                         # (3, T-1)
+    else:
+        dmax = np.zeros((3, 0))
     chS = np.maximum(dmax[0], dmax[1]) > tol
     chN = dmax[2] > tol
     chSN = chS | chN
     out += [float(chS.sum()), float(chN.sum()), float(chSN.sum())]                   # f10
     if condition == "dynamic":
         out.append(float(T))                                                          # f11
-    cw = compressed[: n_win * n_w].reshape(n_win, n_w, 18).sum(axis=2).mean(axis=1)  # (n_win,)
+    cw = compressed[:, : n_win * n_w].sum(axis=0).reshape(n_win, n_w).mean(axis=1)  # (n_win,)
     out += [float(cw.max()), _mode_smallest(cw), float(cw.std())]                    # f13-f15
     n0 = max(2, int(round(cfg.initial_contact * rate)))
     h = max(1, min(n0, T) // 2)
-    m = [xc[:, :h].mean(axis=1), xc[:, h: 2 * h].mean(axis=1)]                       # (3, 18) per half
+    m = [xt[:, :, :h].mean(axis=2), xt[:, :, h: 2 * h].mean(axis=2)]                 # (3, 18) per half
     ms = [np.hypot(mm[0], mm[1]) for mm in m]                                        # shear magnitude
     mn = [mm[2] for mm in m]
     dS = float(ms[1].max() - ms[0].max())
