@@ -20,7 +20,8 @@ Interop with the authors' public recordings (github.com/ARQ-CRISP/tactile_object
     HDF5 groups ``<object>/Pose<k>/Exp<m>/`` (k, m from 1) holding ``tactile_data_raw/x``, ``/y``,
     ``/z`` each of shape (18, T) and ``tactile_timestamps`` (T,) in seconds.
     :func:`read_hdf5` returns :class:`RecordedProcedure` objects (missing poses are simply absent;
-    empty procedures come back with T = 0 unless ``skip_empty``); :func:`write_hdf5` writes them.
+    empty procedures come back with T = 0 unless ``skip_empty``); :func:`write_hdf5` writes them, and
+    :func:`export_simulated_hdf5` simulates the dataset straight into that layout.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ from ..runtime import check_rng
 from . import save_dataset
 
 __all__ = ["RecordedProcedure", "procedure_features", "features_table", "generate_uskin_dataset",
-           "read_hdf5", "write_hdf5", "drop_invalid_frames", "main", "DATASET_NAME", "RAW_KEEP",
+           "read_hdf5", "write_hdf5", "export_simulated_hdf5", "drop_invalid_frames", "main", "DATASET_NAME", "RAW_KEEP",
            "N_POSES", "N_GRASPS"]
 
 DATASET_NAME = "kirby_uskin"
@@ -164,7 +165,9 @@ def _one_procedure(rng, repetition: int, objects: tuple, n_poses: int, n_grasps:
     row = {"object": oi, "pose": pose, "grasp": grasp, "n_frames": pr.readings.shape[0],
            "dropped": pr.dropped, **{k: feats[k] for k in ("dynamic", "short", "static", "valid",
                                                           "short_start", "static_frame")}}
-    if (name, pose, grasp) in keep:
+    if keep == "all":
+        row["raw"] = np.clip(np.rint(pr.readings * 1000), -32767, 32767).astype(np.int16)
+    elif (name, pose, grasp) in keep:
         row["raw"] = np.clip(np.rint(pr.readings * 1000), -32767, 32767).astype(np.int16)
         row["palm"] = pr.palm_poses[::6].astype(np.float32)
         row["obj"] = pr.object_poses[::6].astype(np.float32)
@@ -220,6 +223,23 @@ def generate_uskin_dataset(*, seed: int = 7, n_grasps: int = N_GRASPS, n_poses: 
                      description=__doc__.split("Interop")[0].strip())
     arrays["generation_seconds"] = np.asarray(seconds)
     return arrays
+
+
+def export_simulated_hdf5(path, *, seed: int = 7, n_grasps: int = N_GRASPS, n_poses: int = N_POSES,
+                          objects: tuple | None = None, n_jobs: int = 2, progress: bool = True) -> Path:
+    """Simulate the procedures (same seeds as :func:`generate_uskin_dataset`) and write their raw
+    readings in the authors' HDF5 layout (readings quantised to 1 mN, as in the committed dataset).
+    A full export (750 procedures) holds about 270 MB of readings."""
+    from ..experiments import run_repetitions
+    from ..sim.grasp_objects import OBJECT_NAMES
+
+    objs = tuple(objects or OBJECT_NAMES)
+    n = len(objs) * n_poses * n_grasps
+    df = run_repetitions(_one_procedure, n, rng=seed, n_jobs=n_jobs, progress=progress, desc="uSkin export",
+                         objects=objs, n_poses=n_poses, n_grasps=n_grasps, keep="all")
+    procs = [RecordedProcedure(objs[int(r.object)], int(r.pose), int(r.grasp), r.raw.astype(float) / 1000.0,
+                               np.arange(r.raw.shape[0]) / 180.0) for r in df.itertuples()]
+    return write_hdf5(path, procs)
 
 
 def main() -> None:
