@@ -20,6 +20,8 @@ __all__ = [
     "PROXIMITY_DISTANCES_M",
     "PROXIMITY_MEAN",
     "PROXIMITY_STD",
+    "PROXIMITY_BEYOND_TABLE",
+    "proximity_mean_std",
     "cell_centres",
     "force_sensor_offsets",
 ]
@@ -74,3 +76,50 @@ def force_sensor_offsets(cell_size: float = CELL_SIZE) -> np.ndarray:
     ang = np.deg2rad([90.0, 210.0, 330.0])
     r = 0.3 * cell_size
     return np.stack([r * np.cos(ang), r * np.sin(ang), np.zeros(3)], axis=1)
+
+
+# The table sorted by increasing distance, for interpolation.
+_D = PROXIMITY_DISTANCES_M[::-1].copy()
+_MU = PROXIMITY_MEAN[::-1].copy()
+_SD = PROXIMITY_STD[::-1].copy()
+#: Decay of the mean per metre beyond the table, from its last step (4 → 5 cm: 0.015 → 0.008).
+_DECAY_PER_M = float(np.log(PROXIMITY_MEAN[0] / PROXIMITY_MEAN[1]) / (PROXIMITY_DISTANCES_M[0] - PROXIMITY_DISTANCES_M[1]))
+#: How the calibration is continued beyond its last distance (5 cm).
+PROXIMITY_BEYOND_TABLE: tuple[str, ...] = ("extrapolate", "clamp")
+
+
+def proximity_mean_std(distance_m, beyond_table: str = "extrapolate") -> tuple[np.ndarray, np.ndarray]:
+    """Mean and standard deviation of the normalised proximity reading at a distance (kaboli-ral §VII-B1).
+
+    Linear interpolation of the calibration table (μ, σ at d = 0 … 5 cm). This is the single
+    proximity model of the workbook: the simulator draws readings from it
+    (:func:`tactile_lib.sim.sensors.proximity_reading`) and the pre-touch filter uses it as its
+    likelihood (:mod:`tactile_lib.pretouch.grid`).
+
+    Parameters
+    ----------
+    distance_m : float or ndarray
+        Sensor-to-surface distance, m, finite and >= 0 (for a ray that hits nothing pass the
+        sensor's range, 0.2 m).
+    beyond_table : {"extrapolate", "clamp"}
+        Beyond the table's 5 cm the mean either continues the table's exponential decay
+        (``0.008 · (0.008/0.015)^((d − 5 cm)/1 cm)``; the sensor's range is 1–200 mm, Table I) or
+        stays at the 5 cm value, the no-detection floor. σ stays at its 5 cm value (0.003) in
+        both cases.
+
+    Returns
+    -------
+    mean, std : ndarray, same shape as ``distance_m``
+        Dimensionless readings in [0, 1].
+    """
+    d = np.asarray(distance_m, dtype=float)
+    if not np.all(np.isfinite(d)) or np.any(d < 0):
+        raise ValueError(f"distance_m must be finite and >= 0 (metres); received {distance_m!r}"[:200])
+    if beyond_table not in PROXIMITY_BEYOND_TABLE:
+        raise ValueError(f"beyond_table must be 'extrapolate' or 'clamp'; received {beyond_table!r}")
+    mu = np.interp(d, _D, _MU)
+    sd = np.interp(d, _D, _SD)
+    if beyond_table == "extrapolate":
+        far = d > _D[-1]
+        mu = np.where(far, _MU[-1] * np.exp(_DECAY_PER_M * (d - _D[-1])), mu)
+    return mu, sd

@@ -18,11 +18,20 @@ def test_proximity_mean_std_matches_paper_table():
     np.testing.assert_allclose(sd, skin_spec.PROXIMITY_STD)
 
 
-def test_proximity_interpolates_and_floors_beyond_5cm():
-    mu, sd = sensors.proximity_mean_std(np.array([0.001, 0.1, 0.2]))
+def test_proximity_interpolates_and_floors_beyond_5cm_when_clamped():
+    mu, sd = sensors.proximity_mean_std(np.array([0.001, 0.1, 0.2]), beyond_table="clamp")
     assert mu[0] == pytest.approx((0.98 + 0.93) / 2)
     assert mu[1] == mu[2] == pytest.approx(0.008)
     assert sd[2] == pytest.approx(0.003)
+
+
+def test_proximity_extrapolates_the_tables_decay_beyond_5cm():
+    # the last step of the table, 4 -> 5 cm, multiplies the mean by 0.008 / 0.015 per cm
+    mu, sd = sensors.proximity_mean_std(np.array([0.05, 0.06, 0.07]))
+    np.testing.assert_allclose(mu, 0.008 * (0.008 / 0.015) ** np.arange(3))
+    np.testing.assert_allclose(sd, 0.003)
+    with pytest.raises(ValueError, match="beyond_table"):
+        sensors.proximity_mean_std(0.01, beyond_table="nearest")
 
 
 def test_proximity_reading_monotone_in_distance_on_average():

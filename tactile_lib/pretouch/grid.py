@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..skin_spec import PROXIMITY_DISTANCES_M, PROXIMITY_MEAN, PROXIMITY_STD
+from ..skin_spec import proximity_mean_std
 from .config import PretouchConfig
 
 __all__ = [
@@ -45,43 +45,7 @@ __all__ = [
     "OccupancyGrid",
 ]
 
-# The table sorted by increasing distance.
-_D = PROXIMITY_DISTANCES_M[::-1].copy()
-_MU = PROXIMITY_MEAN[::-1].copy()
-_SD = PROXIMITY_STD[::-1].copy()
-#: Decay of the mean per metre beyond the table, from its last step (4 → 5 cm: 0.015 → 0.008).
-_DECAY_PER_M = float(np.log(PROXIMITY_MEAN[0] / PROXIMITY_MEAN[1]) / (PROXIMITY_DISTANCES_M[0] - PROXIMITY_DISTANCES_M[1]))
 _LOG_SQRT_2PI = 0.5 * np.log(2.0 * np.pi)
-
-
-def proximity_mean_std(distance_m, beyond_table: str = "extrapolate") -> tuple[np.ndarray, np.ndarray]:
-    """Mean and standard deviation of the normalised proximity reading at a distance (kaboli-ral §VII-B1).
-
-    Parameters
-    ----------
-    distance_m : float or ndarray
-        Sensor-to-surface distance, m, >= 0.
-    beyond_table : {"extrapolate", "clamp"}
-        Beyond the table's 5 cm the mean either continues the table's exponential decay
-        (``0.008 · (0.008/0.015)^((d − 5 cm)/1 cm)``) or stays at the 5 cm value; σ stays at its
-        5 cm value (0.003) in both cases.
-
-    Returns
-    -------
-    mean, std : ndarray, same shape as ``distance_m``
-        Dimensionless readings in [0, 1].
-    """
-    d = np.asarray(distance_m, dtype=float)
-    if not np.all(np.isfinite(d)) or np.any(d < 0):
-        raise ValueError("distance_m must be finite and >= 0 (metres)")
-    if beyond_table not in ("extrapolate", "clamp"):
-        raise ValueError(f"beyond_table must be 'extrapolate' or 'clamp'; received {beyond_table!r}")
-    mu = np.interp(d, _D, _MU)
-    sd = np.interp(d, _D, _SD)
-    if beyond_table == "extrapolate":
-        far = d > _D[-1]
-        mu = np.where(far, _MU[-1] * np.exp(_DECAY_PER_M * (d - _D[-1])), mu)
-    return mu, sd
 
 
 def proximity_log_likelihood(readings, distance_m, beyond_table: str = "extrapolate") -> np.ndarray:

@@ -7,10 +7,11 @@ move); the distance to the first surface (an object's top or the table) goes thr
 proximity model. Two sensor models are offered:
 
 * ``"extrapolated"`` (default): the paper's calibration Gaussians, linearly interpolated up to
-  5 cm (identical to :func:`tactile_lib.sim.sensors.proximity_mean_std` there), and beyond 5 cm the
-  mean continues the table's exponential decay (the sensor's range is 1–200 mm, Table I);
-* ``"sim"``: :func:`tactile_lib.sim.sensors.proximity_reading` as it is, whose reading stays at
-  the 5-cm floor (μ = 0.008) for every farther distance. From the workspace's top, an object
+  5 cm, and beyond 5 cm the mean continues the table's exponential decay (the sensor's range is
+  1–200 mm, Table I) — :func:`tactile_lib.sim.sensors.proximity_reading` with
+  ``beyond_table="extrapolate"``;
+* ``"sim"``: the same with ``beyond_table="clamp"``, whose reading stays at the 5-cm floor
+  (μ = 0.008) for every farther distance. From the workspace's top, an object
   whose top lies 5 cm or more below the skin (height ≤ 5 cm) is then indistinguishable from
   the table — four of the nine kaboli-ral objects.
 
@@ -32,7 +33,6 @@ import numpy as np
 
 from ..pretouch import (STRATEGIES, Box, PretouchConfig, explore, localise_objects, random_layout,
                         score_localisation)
-from ..pretouch.grid import proximity_mean_std as _extrapolated_mean_std
 from ..runtime import check_rng
 from .catalogue import KABOLI_RAL_OBJECTS, ObjectSpec, create_body, create_table
 from .sensors import proximity_reading
@@ -158,10 +158,8 @@ class PretouchScene:
 
     def readings_from_distances(self, distances, rng) -> np.ndarray:
         """The skin's proximity readings in [0, 1] for distances (m) under the configured model."""
-        if self.config.sensor_model == "sim":
-            return proximity_reading(distances, rng)
-        mu, sd = _extrapolated_mean_std(distances, "extrapolate")
-        return np.clip(mu + sd * check_rng(rng).standard_normal(mu.shape), 0.0, 1.0)
+        beyond = "clamp" if self.config.sensor_model == "sim" else "extrapolate"
+        return proximity_reading(distances, rng, beyond_table=beyond)
 
     def reader(self, rng=None):
         """A ``read_sensors(sensor_xy) -> readings`` callable for :func:`tactile_lib.pretouch.explore`."""

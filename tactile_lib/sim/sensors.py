@@ -40,35 +40,15 @@ def _finite_array(name: str, value, *, ndim_min: int = 0) -> np.ndarray:
 
 # --------------------------------------------------------------------------- proximity
 
-_PROX_D = skin_spec.PROXIMITY_DISTANCES_M[::-1].copy()    # increasing: 0 … 0.05 m
-_PROX_MU = skin_spec.PROXIMITY_MEAN[::-1].copy()
-_PROX_SD = skin_spec.PROXIMITY_STD[::-1].copy()
-
-
-def proximity_mean_std(distance_m) -> tuple[np.ndarray, np.ndarray]:
-    """Mean and standard deviation of the normalised proximity reading at ``distance_m``.
-
-    Linear interpolation of kaboli-ral §VII-B1's calibration (μ, σ at d = 0, 0.2, 0.5, 0.8, 1,
-    1.5, 2, 3, 4, 5 cm, :mod:`tactile_lib.skin_spec`). Beyond 5 cm (and for "no hit", ``inf`` is
-    *not* accepted — pass a large distance) the reading stays at the 5-cm values, μ = 0.008,
-    σ = 0.003: the sensor's no-detection floor.
-
-    Parameters
-    ----------
-    distance_m : array_like
-        Distances from the cell to the nearest surface along its normal, m, ≥ 0.
-
-    Returns
-    -------
-    mean, std : ndarray, same shape as ``distance_m``
-    """
+def proximity_mean_std(distance_m, beyond_table: str = "extrapolate") -> tuple[np.ndarray, np.ndarray]:
+    """Mean and σ of the reading at ``distance_m`` (m): :func:`tactile_lib.skin_spec.proximity_mean_std`."""
     d = _finite_array("distance_m", distance_m)
     if np.any(d < 0):
         raise ValueError(f"distance_m must be >= 0 m; received minimum {float(d.min())}")
-    return np.interp(d, _PROX_D, _PROX_MU), np.interp(d, _PROX_D, _PROX_SD)
+    return skin_spec.proximity_mean_std(d, beyond_table)
 
 
-def proximity_reading(distance_m, rng=None) -> np.ndarray:
+def proximity_reading(distance_m, rng=None, *, beyond_table: str = "extrapolate") -> np.ndarray:
     """Noisy normalised proximity readings, in [0, 1].
 
     ``z ~ N(μ(d), σ(d))`` with μ, σ from :func:`proximity_mean_std` (kaboli-ral §VII-B1's
@@ -77,9 +57,10 @@ def proximity_reading(distance_m, rng=None) -> np.ndarray:
     Physics and assumptions: an infrared reflective sensor (VCNL-type) whose reading falls off
     steeply with distance; the calibration is for the paper's objects, so reflectivity
     differences between materials are neglected. Beyond 5 cm (the table's last entry; Table I
-    quotes 1–200 mm for the raw range, but the calibration stops at 5 cm) the reading is the
-    no-detection floor (μ = 0.008, σ = 0.003). Distances must be finite: for a ray that hits
-    nothing pass any value ≥ 0.05 m.
+    quotes 1–200 mm for the raw range, but the calibration stops at 5 cm) the mean continues the
+    table's exponential decay (``beyond_table="extrapolate"``, the default) or stays at the
+    no-detection floor μ = 0.008 (``"clamp"``); σ stays 0.003. Distances must be finite: for a
+    ray that hits nothing pass the sensor's range, 0.2 m.
 
     Parameters
     ----------
@@ -87,12 +68,14 @@ def proximity_reading(distance_m, rng=None) -> np.ndarray:
         Distances, m, finite and ≥ 0.
     rng : None, int or numpy Generator
         Source of the noise.
+    beyond_table : {"extrapolate", "clamp"}
+        How the calibration continues beyond 5 cm (see above).
 
     Returns
     -------
     ndarray of the same shape, float64 in [0, 1]
     """
-    mu, sd = proximity_mean_std(distance_m)
+    mu, sd = proximity_mean_std(distance_m, beyond_table)
     g = check_rng(rng)
     z = mu + sd * g.standard_normal(mu.shape)
     return np.clip(z, 0.0, 1.0)
