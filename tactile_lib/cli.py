@@ -29,11 +29,11 @@ import sys
 
 from .runtime import NOTEBOOKS_DIR, SCALES
 
-#: dataset name -> module with ``main()`` that regenerates it
+#: dataset name -> "module:function" that regenerates it in datasets/ with its committed seed
 DATASET_GENERATORS: dict[str, str] = {
-    "kaboli_ral": "tactile_lib.datasets.skin",
-    "kaboli_attl": "tactile_lib.datasets.skin",
-    "kirby_uskin": "tactile_lib.datasets.uskin",
+    "kaboli_ral": "tactile_lib.datasets.skin:generate_kaboli_ral",
+    "kaboli_attl": "tactile_lib.datasets.skin:generate_kaboli_attl",
+    "kirby_uskin": "tactile_lib.datasets.uskin:main",
 }
 
 
@@ -81,13 +81,13 @@ def _cmd_datasets(args) -> int:
         print(f"tactile-workbook datasets: unknown {unknown}; valid: {', '.join(sorted(DATASET_GENERATORS))}",
               file=sys.stderr)
         return 2
-    done = set()
+    import time
+
     for name in names:
-        module = DATASET_GENERATORS[name]
-        if module in done:
-            continue
-        importlib.import_module(module).main()
-        done.add(module)
+        module, func = DATASET_GENERATORS[name].split(":")
+        t0 = time.perf_counter()
+        getattr(importlib.import_module(module), func)()
+        print(f"{name}: regenerated in {time.perf_counter() - t0:.1f} s")
     return 0
 
 

@@ -57,6 +57,7 @@ def test_corrupt_manifest(tmp_path):
 def test_no_temp_files_left(tmp_path):
     save_dataset("demo", _arrays(), seed=0, folder=tmp_path)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["demo.json", "demo.npz"]
+    assert all(p.stat().st_mode & 0o777 == 0o644 for p in tmp_path.iterdir())
     json.loads((tmp_path / "demo.json").read_text())
 
 
