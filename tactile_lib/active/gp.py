@@ -49,6 +49,8 @@ DEFAULT_AMPLITUDE_GRID: tuple[float, ...] = (4.0, 16.0, 64.0, 256.0)
 DEFAULT_LENGTH_SCALE_FACTORS: tuple[float, ...] = (0.1, 0.2, 0.35, 0.7, 1.4, 2.8)
 #: hyperparameters used when there are too few samples to select them (see ``min_per_class``).
 FALLBACK_AMPLITUDE: float = 16.0
+#: fallback length scale, in units of the RMS spread of the scaled training features.
+FALLBACK_LENGTH_FACTOR: float = 0.5
 
 
 def check_features(name: str, X, *, n_features: int | None = None) -> np.ndarray:
@@ -158,8 +160,9 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
     min_per_class : float
         Grid selection needs on average this many samples per class; with fewer (AT-LPP starts
         from one per object) the marginal likelihood is flat and favours an uninformative model,
-        so the fallback ``amplitude = FALLBACK_AMPLITUDE``, ``length_scale`` = the RMS spread of
-        the scaled features is used instead (``selected_`` is False).
+        so the fallback ``amplitude = FALLBACK_AMPLITUDE``, ``length_scale`` =
+        ``FALLBACK_LENGTH_FACTOR`` (0.5) × the RMS spread of the scaled features is used instead
+        (``selected_`` is False).
 
     Attributes
     ----------
@@ -241,7 +244,7 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
             self.grid_scores_ = None
             self.selected_ = False
         elif X.shape[0] < float(self.min_per_class) * classes.size:
-            amp, ls = FALLBACK_AMPLITUDE, spread
+            amp, ls = FALLBACK_AMPLITUDE, FALLBACK_LENGTH_FACTOR * spread
             self.grid_scores_ = None
             self.selected_ = False
         else:

@@ -66,15 +66,19 @@ def plot_similarity_matrices(similarity: Mapping[str, np.ndarray], object_names:
     import matplotlib.pyplot as plt
 
     props = list(similarity)
-    fig, axes = plt.subplots(1, len(props), figsize=(3.6 * len(props), 3.5), squeeze=False)
-    for ax, k in zip(axes[0], props):
-        im = ax.imshow(np.asarray(similarity[k]), cmap="gray", vmin=0.0, vmax=1.0)
+    mats = [np.asarray(similarity[k], float) for k in props]
+    vmax = max(float(m.max()) for m in mats) if mats else 1.0
+    fig, axes = plt.subplots(1, len(props), figsize=(3.3 * len(props) + 2.2, 3.9), squeeze=False,
+                             constrained_layout=True)
+    for i, (ax, k, m) in enumerate(zip(axes[0], props, mats)):
+        im = ax.imshow(m, cmap="gray", vmin=0.0, vmax=vmax)
         ax.set_xticks(range(len(object_names)), object_names, rotation=90, fontsize=7)
-        ax.set_yticks(range(len(object_names)), object_names, fontsize=7)
+        ax.set_yticks(range(len(object_names)), object_names if i == 0 else [], fontsize=7)
         ax.set_xlabel("object c_j")
-        ax.set_ylabel("object c_i")
+        if i == 0:
+            ax.set_ylabel("object c_i")
         ax.set_title(f"s^k_ij, k = {k}")
-    fig.colorbar(im, ax=list(axes[0]), label="similarity (0–1)", shrink=0.8)
+    fig.colorbar(im, ax=list(axes[0]), label="similarity (light = similar)", shrink=0.8)
     return fig
 
 
