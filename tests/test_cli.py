@@ -41,3 +41,19 @@ def test_ci_runs_the_readme_test_command():
     match = re.search(r"^TEST_COMMAND='(.+)'$", ci, flags=re.M)
     assert match, ".ci/run must define TEST_COMMAND='...'"
     assert match.group(1) in readme
+
+
+def test_every_registered_benchmark_module_exists():
+    import importlib
+
+    from tactile_lib.bench import BENCHMARK_MODULES
+
+    for chapter, module in BENCHMARK_MODULES.items():
+        assert callable(importlib.import_module(module).benchmarks), chapter
+
+
+def test_run_benchmarks_reports_missing_modules(monkeypatch):
+    from tactile_lib import bench
+
+    monkeypatch.setattr(bench, "BENCHMARK_MODULES", {"99 nothing": "tactile_lib.no_such_bench"})
+    assert bench.run_benchmarks() == [("99 nothing", "no benchmarks yet (tactile_lib.no_such_bench)")]

@@ -47,7 +47,7 @@ def benchmarks(quick: bool) -> list[BenchResult]:
         import os
 
         n_obj, n_tr = 4, 2
-        skin.simulate_trials("kaboli_attl", rng=0, n_trials=1, objects=1, n_jobs=1, progress=False)  # warm-up
+        skin.simulate_trials("kaboli_attl", rng=0, n_trials=1, objects=1, raw_trials=0, n_jobs=1, progress=False)  # warm-up
         t0 = time.perf_counter()
         skin.simulate_trials("kaboli_attl", rng=0, n_trials=n_tr, objects=n_obj, n_jobs=1, progress=False)
         cores = max(1, min(os.cpu_count() or 1, n_full))
