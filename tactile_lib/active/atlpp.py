@@ -581,13 +581,16 @@ def learning_curves(features, *, properties: Sequence[str] | None = None, n_step
     return rows
 
 
-def samples_to_reach(frame, level: float, *, by: str = "strategy", x: str = "n_samples", y: str = "accuracy") -> dict:
+def samples_to_reach(frame, level: float, *, by: str = "strategy", x: str = "n_samples", y: str = "accuracy",
+                     after=None) -> dict:
     """Samples each strategy needs for its *mean* learning curve to reach ``level`` (Fig. 7d claim).
 
     Parameters
     ----------
     frame : DataFrame of :func:`learning_curves` rows (several repetitions)
     level : accuracy in [0, 1]
+    after : optional; only ``x`` values strictly greater than this count (e.g. the initial
+        sample count, which all strategies share)
 
     Returns
     -------
@@ -599,6 +602,8 @@ def samples_to_reach(frame, level: float, *, by: str = "strategy", x: str = "n_s
     out = {}
     for name, g in frame.groupby(by, sort=False):
         mean = g.groupby(x)[y].mean()
+        if after is not None:
+            mean = mean[mean.index > after]
         hit = mean.index[mean.to_numpy() >= level]
         out[name] = int(hit[0]) if len(hit) else None
     return out
