@@ -5,7 +5,7 @@ import pytest
 
 from tactile_lib.pretouch import PretouchConfig, localise_objects, points_in_boxes
 from tactile_lib.sim.catalogue import KABOLI_RAL_OBJECTS
-from tactile_lib.sim.pretouch_scene import (PretouchScene, PretouchSceneConfig, fit_to_workspace,
+from tactile_lib.experiments.pretouch import (PretouchScene, PretouchSceneConfig, fit_to_workspace,
                                             pretouch_repetition, run_strategies)
 
 

@@ -1,7 +1,7 @@
 """Active pre-touch exploration of an unknown workspace (kaboli-ral §III, §VII-B1).
 
 Independent of pybullet: everything takes arrays (sensor positions and proximity readings), so it
-runs on the pybullet scene (``tactile_lib.sim.pretouch_scene``), on the synthetic workspace here,
+runs on the pybullet scene (``tactile_lib.experiments.pretouch``), on the synthetic workspace here,
 or on a real skin.
 
 * :mod:`.config` — :class:`PretouchConfig`, the paper's defaults;

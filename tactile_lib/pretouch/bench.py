@@ -45,7 +45,7 @@ def step_time(repeat: int = 5, number: int = 200) -> float:
 def study_time(n_repetitions: int = 10, max_moves: int = 600) -> float:
     """Wall time of the pre-touch study in the pybullet scene (3 strategies), s."""
     from ..experiments import run_repetitions
-    from ..sim.pretouch_scene import pretouch_repetition
+    from ..experiments.pretouch import pretouch_repetition
 
     t0 = time.perf_counter()
     run_repetitions(pretouch_repetition, n_repetitions, rng=0, n_jobs=1, progress=False, max_moves=max_moves)

@@ -247,7 +247,7 @@ def explore(read_sensors, strategy: str = "active", config: PretouchConfig | Non
     ----------
     read_sensors : callable
         ``read_sensors(sensor_xy) -> readings``: ``sensor_xy`` has shape (n_sensors, 2), m, at the
-        workspace's top; returns ``n_sensors`` readings in [0, 1]. Simulated (``sim.pretouch_scene``),
+        workspace's top; returns ``n_sensors`` readings in [0, 1]. Simulated (``experiments.pretouch``),
         synthetic (``pretouch.synthetic``) or a real skin.
     strategy : {"active", "uniform", "random"}
     config : PretouchConfig, optional

@@ -1,6 +1,6 @@
 """A synthetic workspace of boxes on a table, read by the skin's proximity model — pure numpy.
 
-It stands in for the pybullet scene (``tactile_lib.sim.pretouch_scene``) in tests and quick
+It stands in for the pybullet scene (``tactile_lib.experiments.pretouch``) in tests and quick
 experiments, and is the template for plugging in a real skin: :func:`explore` only needs a
 ``read_sensors(sensor_xy) -> readings`` callable.
 """

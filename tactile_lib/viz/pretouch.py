@@ -27,7 +27,7 @@ def plot_entropy_curves(frame, *, ax=None):
     ----------
     frame : pandas.DataFrame
         Columns ``strategy``, ``move``, ``entropy`` (and ``repetition``), as returned by
-        :func:`tactile_lib.sim.pretouch_scene.pretouch_repetition` through ``run_repetitions``.
+        :func:`tactile_lib.experiments.pretouch.pretouch_repetition` through ``run_repetitions``.
     """
     for col in ("strategy", "move", "entropy"):
         if col not in frame.columns:

@@ -16,6 +16,13 @@ Every notebook registers what it measured against what the paper reports with
 :func:`register_claim`; ``tactile-workbook run`` prints them as a scoreboard. Claims persist to the
 JSON file named by ``TACTILE_CLAIMS_FILE`` when that is set (the runner sets one per notebook), and
 always to this process's in-memory registry (:func:`claims_table`).
+
+Scenarios
+---------
+Experiments that put a simulated world and an algorithm together live in submodules here, the
+top of the dependency chain (``runtime`` ← ``sim`` ← ``features`` ← algorithms ← ``experiments``):
+``tactile_lib.experiments.pretouch`` is chapter 02's pybullet workspace explored by
+:mod:`tactile_lib.pretouch`.
 """
 
 from __future__ import annotations
@@ -31,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from .runtime import spawn_rngs
+from ..runtime import spawn_rngs
 
 __all__ = [
     "run_repetitions",

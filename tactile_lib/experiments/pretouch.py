@@ -21,7 +21,8 @@ Objects taller than ``max_object_height`` would hit the skin: box-shaped ones ar
 side (the detergent bottle) and any that are still too tall are cut down to that height (the
 toolbox, the cardboard box) — a change to the catalogue made only for this scene.
 
-This module depends on :mod:`tactile_lib.pretouch` for the filter geometry and the experiment.
+It lives in :mod:`tactile_lib.experiments` because it joins the simulator (:mod:`tactile_lib.sim`) and
+the algorithm (:mod:`tactile_lib.pretouch`); neither of those imports the other.
 """
 
 from __future__ import annotations
@@ -34,9 +35,9 @@ import numpy as np
 from ..pretouch import (STRATEGIES, Box, PretouchConfig, explore, localise_objects, random_layout,
                         score_localisation)
 from ..runtime import check_rng
-from .catalogue import KABOLI_RAL_OBJECTS, ObjectSpec, create_body, create_table
-from .sensors import proximity_reading
-from .world import World
+from ..sim.catalogue import KABOLI_RAL_OBJECTS, ObjectSpec, create_body, create_table
+from ..sim.sensors import proximity_reading
+from ..sim.world import World
 
 __all__ = ["PretouchSceneConfig", "PretouchScene", "fit_to_workspace", "pretouch_repetition",
            "run_strategies"]
