@@ -11,7 +11,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-__all__ = ["Exercise", "register_exercise", "check", "grade", "exercises"]
+import numpy as np
+
+__all__ = ["Exercise", "register_exercise", "numeric_grader", "check", "grade", "exercises"]
 
 
 @dataclass(frozen=True)
@@ -38,6 +40,29 @@ def register_exercise(id: str, question: str, grader: Callable[[object], tuple[b
     ex = Exercise(id, points, question, grader)
     _EXERCISES[id] = ex
     return ex
+
+
+def numeric_grader(expected: float, tol: float, hint: str) -> Callable[[object], tuple[bool, str]]:
+    """A grader accepting one number within ``tol`` of ``expected``; otherwise it returns ``hint``.
+
+    Non-numeric answers (a list, a string that is not a number) and NaN/inf are wrong, with a
+    message saying a single finite number is wanted.
+    """
+    expected = float(expected)
+    if not np.isfinite(expected) or not np.isfinite(tol) or tol < 0:
+        raise ValueError(f"expected must be finite and tol >= 0; received {expected!r}, {tol!r}")
+
+    def grader(answer):
+        try:
+            value = float(answer)
+        except (TypeError, ValueError):
+            return False, "give a single number."
+        if not np.isfinite(value):
+            return False, "give a single finite number."
+        ok = abs(value - expected) <= tol
+        return ok, "" if ok else hint
+
+    return grader
 
 
 def exercises() -> list[Exercise]:

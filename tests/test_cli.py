@@ -1,7 +1,6 @@
 import re
 from pathlib import Path
 
-import pytest
 
 from tactile_lib import cli
 from tactile_lib.bench import BenchResult, format_bench

@@ -27,3 +27,26 @@ def test_bad_registration_and_unknown():
         E.register_exercise("", "q", _grader)
     with pytest.raises(ValueError):
         E.register_exercise("x", "q", _grader, points=-1)
+
+
+def test_numeric_grader():
+    g = E.numeric_grader(0.5, 0.01, "hint")
+    assert g(0.505) == (True, "") and g("0.5") == (True, "")
+    assert g(0.6) == (False, "hint")
+    assert g([1, 2])[0] is False and g(float("nan")) == (False, "give a single finite number.")
+    with pytest.raises(ValueError):
+        E.numeric_grader(float("inf"), 0.1, "")
+
+
+def test_every_chapter_grader_module_registers_and_rejects_none_as_attempt():
+    import importlib
+    import pkgutil
+
+    import tactile_lib.graders as graders
+
+    for mod in pkgutil.iter_modules(graders.__path__):
+        importlib.import_module(f"tactile_lib.graders.{mod.name}")
+        chapter = mod.name.removeprefix("ch")
+        ids = [ex.id for ex in E.exercises() if ex.id.startswith(chapter + ".")]
+        assert ids, f"{mod.name} registers no exercise"
+        assert all("not attempted" in E.check(i, None) for i in ids)

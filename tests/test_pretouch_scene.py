@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tactile_lib.pretouch import PretouchConfig, localise_objects, points_in_boxes
+from tactile_lib.pretouch import localise_objects, points_in_boxes
 from tactile_lib.sim.catalogue import KABOLI_RAL_OBJECTS
 from tactile_lib.experiments.pretouch import (PretouchScene, PretouchSceneConfig, fit_to_workspace,
                                             pretouch_repetition, run_strategies)

@@ -28,7 +28,7 @@ the algorithm (:mod:`tactile_lib.pretouch`); neither of those imports the other.
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 

@@ -3,15 +3,7 @@
 import numpy as np
 
 from .. import skin_spec
-from ..exercises import register_exercise
-
-
-def _close(expected, tol, hint):
-    def grader(answer):
-        value = float(answer)
-        return (bool(np.isfinite(value) and abs(value - expected) <= tol), "" if abs(value - expected) <= tol else hint)
-
-    return grader
+from ..exercises import numeric_grader as _close, register_exercise
 
 
 register_exercise(

@@ -1,21 +1,8 @@
 """Graders for notebook 01's exercises (skin simulation, actions, features)."""
 
-import numpy as np
 
-from ..exercises import register_exercise
+from ..exercises import numeric_grader as _close, register_exercise
 from ..sim.catalogue import SKIN_CELL_STIFFNESS
-
-
-def _close(expected, tol, hint):
-    def grader(answer):
-        try:
-            value = float(answer)
-        except (TypeError, ValueError):
-            return False, "give a single number."
-        ok = bool(np.isfinite(value) and abs(value - expected) <= tol)
-        return ok, "" if ok else hint
-
-    return grader
 
 
 register_exercise(

@@ -2,23 +2,11 @@
 
 import numpy as np
 
-from ..exercises import register_exercise
+from ..exercises import numeric_grader as _close, register_exercise
 from ..pretouch import PretouchConfig, detection_probability
 from ..skin_spec import cell_centres
 
 _CFG = PretouchConfig()
-
-
-def _close(expected, tol, hint):
-    def grader(answer):
-        try:
-            value = float(answer)
-        except (TypeError, ValueError):
-            return False, "give a single number."
-        ok = bool(np.isfinite(value) and abs(value - expected) <= tol)
-        return ok, "" if ok else hint
-
-    return grader
 
 
 register_exercise(

@@ -1,17 +1,7 @@
 """Graders for notebook 04's exercises (AT-OD)."""
 
-import numpy as np
 
-from ..exercises import register_exercise
-
-
-def _close(expected, tol, hint):
-    def grader(answer):
-        value = float(answer)
-        ok = bool(np.isfinite(value) and abs(value - expected) <= tol)
-        return ok, "" if ok else hint
-
-    return grader
+from ..exercises import numeric_grader as _close, register_exercise
 
 
 register_exercise(

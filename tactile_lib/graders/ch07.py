@@ -1,20 +1,7 @@
 """Graders for notebook 07's exercises (shear-force grasp recognition, kirby-uskin)."""
 
-import numpy as np
 
-from ..exercises import register_exercise
-
-
-def _close(expected, tol, hint):
-    def grader(answer):
-        try:
-            value = float(answer)
-        except (TypeError, ValueError):
-            return False, "give a single number."
-        ok = bool(np.isfinite(value) and abs(value - expected) <= tol)
-        return ok, "" if ok else hint
-
-    return grader
+from ..exercises import numeric_grader as _close, register_exercise
 
 
 def _variant(expected, hint):

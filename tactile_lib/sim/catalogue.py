@@ -365,7 +365,7 @@ def create_body(world, spec: ObjectSpec, position, yaw: float = 0.0) -> int:
         raise ValueError(f"yaw must be a finite angle in rad; received {yaw!r}")
     p = world.p
     H = spec.height
-    kinds, params, positions, orients = [], [], [], []
+    positions, orients = [], []
     col_ids = []
     for kind, prm, lpos, lyaw in _collision_parts(spec):
         if kind == "box":
