@@ -55,3 +55,17 @@ def test_resolve_notebooks_names():
     assert resolve_notebooks([first.name]) == [first]
     with pytest.raises(ValueError, match="valid names: 00_start_here"):
         resolve_notebooks(["99_nothing"])
+
+
+@pytest.mark.parametrize("nb", NOTEBOOKS, ids=lambda p: p.stem)
+def test_notebook_records_under_its_own_stem_and_has_exercises(nb):
+    """DESIGN.md: one recording per notebook run, recordings/<notebook-stem>.rrd; every chapter
+    ends with checkable exercises."""
+    import nbformat
+
+    cells = nbformat.read(nb, as_version=4).cells
+    code = "\n".join(c.source for c in cells if c.cell_type == "code")
+    text = "\n".join(c.source for c in cells if c.cell_type == "markdown")
+    assert f'start_recording("{nb.stem}")' in code
+    assert "## Exercises" in text or "## Summary and exercises" in text
+    assert "check(" in code
