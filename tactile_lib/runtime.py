@@ -12,6 +12,7 @@ Any other value raises :class:`ValueError` at import time, naming the valid scal
 from __future__ import annotations
 
 import os
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -30,6 +31,7 @@ __all__ = [
     "recordings_dir",
     "rerun_enabled",
     "environment_report",
+    "atomic_write",
 ]
 
 SCALES: tuple[str, ...] = ("default", "paper")
@@ -151,3 +153,27 @@ def environment_report() -> dict[str, str]:
     except Exception as exc:  # report, do not raise: this is a diagnostic
         report["pybullet DIRECT"] = f"failed ({exc})"
     return report
+
+
+def atomic_write(path: str | Path, data: bytes) -> Path:
+    """Write ``data`` to ``path`` atomically: a temporary file in the same folder, fsync, rename.
+
+    A reader never sees a half-written file, and an interrupted write leaves the old file intact.
+    The file gets mode 0644 (``mkstemp`` alone would make it 0600).
+    """
+    path = Path(path)
+    if not isinstance(data, (bytes, bytearray)):
+        raise TypeError(f"data must be bytes; received {type(data).__name__}")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name, suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path

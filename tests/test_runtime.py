@@ -71,3 +71,13 @@ def test_recordings_dir_follows_env(tmp_path, monkeypatch):
 def test_rerun_switch(monkeypatch, value, enabled):
     monkeypatch.setenv("TACTILE_RERUN", value)
     assert runtime.rerun_enabled() is enabled
+
+
+def test_atomic_write(tmp_path):
+    target = tmp_path / "sub" / "f.bin"
+    assert runtime.atomic_write(target, b"abc") == target
+    runtime.atomic_write(target, b"xyz")
+    assert target.read_bytes() == b"xyz" and target.stat().st_mode & 0o777 == 0o644
+    assert [p.name for p in target.parent.iterdir()] == ["f.bin"]
+    with pytest.raises(TypeError, match="bytes"):
+        runtime.atomic_write(target, "text")

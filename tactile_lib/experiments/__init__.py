@@ -30,7 +30,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -38,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from ..runtime import spawn_rngs
+from ..runtime import atomic_write, spawn_rngs
 
 __all__ = [
     "run_repetitions",
@@ -201,18 +200,6 @@ def _fmt(value: Any) -> str:
     raise TypeError(f"cannot format a claim value of type {type(value).__name__}")
 
 
-def _atomic_write_text(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def register_claim(
     paper: str,
     claim: str,
@@ -241,7 +228,7 @@ def register_claim(
         path = Path(target)
         existing = load_claims(path) if path.exists() else []
         kept = [e for e in existing if (e.paper, e.claim) != (paper, claim)] + [c]
-        _atomic_write_text(path, json.dumps([asdict(e) for e in kept], indent=1, ensure_ascii=False))
+        atomic_write(path, json.dumps([asdict(e) for e in kept], indent=1, ensure_ascii=False).encode("utf-8"))
     return c
 
 
