@@ -92,7 +92,10 @@ def _cmd_datasets(args) -> int:
 
 
 def _cmd_lab(args) -> int:
-    return subprocess.call([sys.executable, "-m", "jupyterlab", f"--notebook-dir={NOTEBOOKS_DIR}"])
+    cmd = [sys.executable, "-m", "jupyterlab", f"--notebook-dir={NOTEBOOKS_DIR}"]
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        cmd.append("--allow-root")  # containers and CI machines often run as root
+    return subprocess.call(cmd)
 
 
 def _cmd_check(args) -> int:

@@ -31,6 +31,16 @@ if Path(_rerun).exists():
     subprocess.run([_rerun, "analytics", "disable"], capture_output=True, check=False)
 
 
+try:  # property tests are deterministic: the same examples on every run, no example database
+    from hypothesis import settings as _hyp_settings
+
+    _hyp_settings.register_profile("workbook", derandomize=True, deadline=None, database=None,
+                                   print_blob=True)
+    _hyp_settings.load_profile("workbook")
+except ImportError:  # hypothesis is in the lock; without it the property tests fail to import anyway
+    pass
+
+
 def pytest_sessionfinish(session, exitstatus):
     shutil.rmtree(_TMP, ignore_errors=True)
 
