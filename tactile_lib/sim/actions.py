@@ -318,6 +318,18 @@ class _Scene:
             self.target = self.target + dv
             self.step()
 
+    def touch_down(self, start_xy, depth: float) -> tuple[float, float]:
+        """Place the patch above ``start_xy``, make light contact, then press ``depth`` (m) in.
+
+        The opening of every action (kaboli-ral §VII-B2). Returns the light-contact time (s) and
+        the patch's height above the object's top at light contact (m).
+        """
+        self.place(start_xy)
+        t_lc = self.light_contact()
+        h_lc = float(self.patch.pose()[0][2] - self.top)
+        self.move((0, 0, -self.cfg.press_speed), depth / self.cfg.press_speed)
+        return t_lc, h_lc
+
     def light_contact(self, max_time: float = 3.0) -> float:
         """Approach along −z until F_av > f_ε; returns the time of the light contact, s."""
         cfg = self.cfg
@@ -378,10 +390,7 @@ def press(spec: ObjectSpec, rng=None, config: ActionConfig | None = None, skin: 
     seed, g = _seed_of(rng)
     sc = _Scene(spec, g, cfg, skin)
     try:
-        sc.place(sc.centre + sc.offset)
-        t_lc = sc.light_contact()
-        h_lc = float(sc.patch.pose()[0][2] - sc.top)
-        sc.move((0, 0, -cfg.press_speed), cfg.press_depth / cfg.press_speed)
+        t_lc, h_lc = sc.touch_down(sc.centre + sc.offset, cfg.press_depth)
         t0 = sc.world.time
         sc.hold(cfg.press_record)
         t, pos, orn, force, prox, cell_force, _ = sc.arrays()
@@ -404,10 +413,7 @@ def slide(spec: ObjectSpec, rng=None, config: ActionConfig | None = None, skin: 
         ang = g.uniform(-math.pi, math.pi)
         d = np.array([math.cos(ang), math.sin(ang)])
         start = sc.centre + sc.offset - 0.5 * cfg.slide_distance * d
-        sc.place(start)
-        t_lc = sc.light_contact()
-        h_lc = float(sc.patch.pose()[0][2] - sc.top)
-        sc.move((0, 0, -cfg.press_speed), cfg.slide_depth / cfg.press_speed)
+        t_lc, h_lc = sc.touch_down(start, cfg.slide_depth)
         sc.move((0, 0, 0), 0.05)
         i0 = len(sc.samples["t"])
         t0 = sc.world.time
@@ -448,10 +454,7 @@ def static_contact(spec: ObjectSpec, rng=None, config: ActionConfig | None = Non
     seed, g = _seed_of(rng)
     sc = _Scene(spec, g, cfg, skin)
     try:
-        sc.place(sc.centre + sc.offset)
-        t_lc = sc.light_contact()
-        h_lc = float(sc.patch.pose()[0][2] - sc.top)
-        sc.move((0, 0, -cfg.press_speed), cfg.static_depth / cfg.press_speed)
+        t_lc, h_lc = sc.touch_down(sc.centre + sc.offset, cfg.static_depth)
         sc.move((0, 0, 0), 0.2)
         t0 = sc.world.time
         t, pos, orn, force, prox, cell_force, depth = sc.arrays()
