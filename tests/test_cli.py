@@ -1,6 +1,8 @@
 import re
 from pathlib import Path
 
+import pytest
+
 
 from tactile_lib import cli
 from tactile_lib.bench import BenchResult, format_bench
@@ -42,17 +44,19 @@ def test_ci_runs_the_readme_test_command():
     assert match.group(1) in readme
 
 
-def test_every_registered_benchmark_module_exists():
+def test_every_discovered_benchmark_module_defines_benchmarks():
     import importlib
 
-    from tactile_lib.bench import BENCHMARK_MODULES
+    from tactile_lib.bench import benchmark_modules
 
-    for chapter, module in BENCHMARK_MODULES.items():
+    modules = benchmark_modules()
+    assert {"01 skin", "02 pretouch", "03 active", "07 grasp"} <= set(modules)
+    for chapter, module in modules.items():
         assert callable(importlib.import_module(module).benchmarks), chapter
 
 
-def test_run_benchmarks_reports_missing_modules(monkeypatch):
+def test_run_benchmarks_rejects_unknown_chapters():
     from tactile_lib import bench
 
-    monkeypatch.setattr(bench, "BENCHMARK_MODULES", {"99 nothing": "tactile_lib.no_such_bench"})
-    assert bench.run_benchmarks() == [("99 nothing", "no benchmarks yet (tactile_lib.no_such_bench)")]
+    with pytest.raises(ValueError, match="no benchmarks match .*nosuch.*valid chapters: 01 skin"):
+        bench.run_benchmarks(["nosuch"])

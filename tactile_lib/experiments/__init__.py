@@ -27,17 +27,14 @@ top of the dependency chain (``runtime`` ← ``sim`` ← ``features`` ← algori
 
 from __future__ import annotations
 
-import json
-import math
-import os
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import asdict, dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ..runtime import atomic_write, spawn_rngs
+from ..runtime import spawn_rngs
+from .claims import (VERDICTS, Claim, claims_table, clear_claims, format_scoreboard, judge_gain, judge_level,
+                     load_claims, register_claim, registered_claims)
 
 __all__ = [
     "run_repetitions",
@@ -48,6 +45,9 @@ __all__ = [
     "claims_table",
     "load_claims",
     "format_scoreboard",
+    "VERDICTS",
+    "judge_gain",
+    "judge_level",
 ]
 
 
@@ -147,139 +147,3 @@ def run_repetitions(
     return frame[cols].reset_index(drop=True)
 
 
-# --------------------------------------------------------------------------- claims registry
-
-
-@dataclass(frozen=True)
-class Claim:
-    """One registered claim: what a paper reports and what this run measured.
-
-    Attributes
-    ----------
-    paper : str
-        Short key of the paper (``kaboli-ral``, ``kirby-uskin`` ...).
-    claim : str
-        The statement, in words.
-    paper_value : str
-        What the paper reports (free text, e.g. ``"≈30 % lower"``).
-    measured : str
-        What this run measured, formatted for the scoreboard.
-    holds : bool
-        Whether the measured value satisfies ``criterion``.
-    criterion : str
-        How ``holds`` was decided (e.g. ``"active < uniform"``).
-    source : str
-        The notebook (or script) that registered it.
-    """
-
-    paper: str
-    claim: str
-    paper_value: str
-    measured: str
-    holds: bool
-    criterion: str = ""
-    source: str = ""
-
-
-_REGISTRY: dict[tuple[str, str], Claim] = {}
-
-
-def _fmt(value: Any) -> str:
-    if isinstance(value, str):
-        return value
-    if isinstance(value, (bool, np.bool_)):
-        return str(bool(value))
-    if isinstance(value, (int, np.integer)):
-        return str(int(value))
-    if isinstance(value, (float, np.floating)):
-        if not math.isfinite(float(value)):
-            raise ValueError(f"a measured value must be finite; received {value}")
-        return f"{float(value):.3g}"
-    if isinstance(value, (list, tuple, np.ndarray)):
-        return "[" + ", ".join(_fmt(v) for v in np.asarray(value).ravel().tolist()) + "]"
-    raise TypeError(f"cannot format a claim value of type {type(value).__name__}")
-
-
-def register_claim(
-    paper: str,
-    claim: str,
-    paper_value: Any,
-    measured: Any,
-    holds: bool,
-    *,
-    criterion: str = "",
-    source: str = "",
-) -> Claim:
-    """Register a claim measured in this run (re-registering the same paper+claim replaces it).
-
-    ``measured`` must be what this run computed — a number, a string or an array — never a
-    copy of the paper's value. Returns the :class:`Claim`.
-    """
-    for name, val in (("paper", paper), ("claim", claim)):
-        if not isinstance(val, str) or not val.strip():
-            raise ValueError(f"{name} must be a non-empty string; received {val!r}")
-    if not isinstance(holds, (bool, np.bool_)):
-        raise TypeError(f"holds must be a bool; received {type(holds).__name__}")
-    source = source or os.environ.get("TACTILE_NOTEBOOK", "")
-    c = Claim(paper, claim, _fmt(paper_value), _fmt(measured), bool(holds), criterion, source)
-    _REGISTRY[(paper, claim)] = c
-    target = os.environ.get("TACTILE_CLAIMS_FILE")
-    if target:
-        path = Path(target)
-        existing = load_claims(path) if path.exists() else []
-        kept = [e for e in existing if (e.paper, e.claim) != (paper, claim)] + [c]
-        atomic_write(path, json.dumps([asdict(e) for e in kept], indent=1, ensure_ascii=False).encode("utf-8"))
-    return c
-
-
-def registered_claims() -> list[Claim]:
-    """Claims registered in this process, in registration order."""
-    return list(_REGISTRY.values())
-
-
-def clear_claims() -> None:
-    """Forget the claims registered in this process (the JSON file is left alone)."""
-    _REGISTRY.clear()
-
-
-def load_claims(path: str | Path) -> list[Claim]:
-    """Read claims written by :func:`register_claim` to a JSON file."""
-    path = Path(path)
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise FileNotFoundError(f"no claims file at {path}") from None
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"claims file {path} is not valid JSON: {exc}") from None
-    return [Claim(**d) for d in data]
-
-
-def claims_table(claims: Sequence[Claim] | None = None):
-    """The claims as a DataFrame (this process's registry by default)."""
-    import pandas as pd
-
-    claims = registered_claims() if claims is None else list(claims)
-    return pd.DataFrame([asdict(c) for c in claims], columns=list(Claim.__dataclass_fields__))
-
-
-def format_scoreboard(claims: Sequence[Claim]) -> str:
-    """A fixed-width text table: paper, claim, paper value, measured, holds."""
-    header = ("paper", "claim", "paper value", "measured", "holds")
-    rows = [(c.paper, c.claim, c.paper_value, c.measured, "holds" if c.holds else "DOES NOT HOLD") for c in claims]
-    if not rows:
-        return "No claims registered."
-    widths = [min(60, max(len(h), *(len(r[i]) for r in rows))) for i, h in enumerate(header)]
-
-    def line(cells):
-        out = []
-        for cell, w in zip(cells, widths):
-            cell = cell if len(cell) <= w else cell[: w - 1] + "…"
-            out.append(cell.ljust(w))
-        return "  ".join(out).rstrip()
-
-    sep = "  ".join("-" * w for w in widths)
-    n_hold = sum(c.holds for c in claims)
-    body = [line(header), sep] + [line(r) for r in rows]
-    body.append(sep)
-    body.append(f"{n_hold} of {len(rows)} claims hold in this run.")
-    return "\n".join(body)

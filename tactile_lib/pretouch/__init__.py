@@ -10,7 +10,6 @@ or on a real skin.
   random baselines; :func:`explore`;
 * :mod:`.clustering` — threshold → 26-connected labelling → k-means → boxes; scoring;
 * :mod:`.synthetic` — boxes on a table read by the proximity model;
-* :mod:`.bench` — the chapter's benchmarks.
 """
 
 from .clustering import Box, box_iou, localise_objects, score_localisation, threshold_clusters

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .runtime import recordings_dir, rerun_enabled
+from ..runtime import recordings_dir, rerun_enabled
 
 __all__ = [
     "APPLICATION_ID",

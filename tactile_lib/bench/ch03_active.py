@@ -14,9 +14,9 @@ import time
 
 import numpy as np
 
-from ..bench import BenchResult, timeit
-from .atlpp import ATLPP, learning_curves
-from .synthetic import make_property_blobs
+from . import BenchResult, timeit
+from ..active.atlpp import ATLPP, learning_curves
+from ..active.synthetic import make_property_blobs
 
 __all__ = ["benchmarks", "paper_study_seconds"]
 

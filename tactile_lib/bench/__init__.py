@@ -1,10 +1,10 @@
 """The benchmark command's registry: ``tactile-workbook bench`` runs every chapter's benchmarks and
 prints a ratio table (measured against a naive reference or a paper's figure / target).
 
-A chapter adds benchmarks by giving a module in :data:`BENCHMARK_MODULES` a function
-``benchmarks(quick: bool) -> list[BenchResult]``. Modules that do not exist yet are listed as
-missing, not an error. Timings are never asserted in tests: this command is where speed targets
-are checked.
+One module per chapter lives in this package, named ``chNN_<topic>.py`` (``ch05_attl.py``), and
+defines ``benchmarks(quick: bool) -> list[BenchResult]``; :func:`benchmark_modules` discovers them,
+so a chapter adds its benchmarks without editing a shared registry. Timings are never asserted in
+tests: this command is where speed targets are checked.
 """
 
 from __future__ import annotations
@@ -14,15 +14,20 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-__all__ = ["BenchResult", "BENCHMARK_MODULES", "timeit", "run_benchmarks", "format_bench"]
+__all__ = ["BenchResult", "benchmark_modules", "timeit", "run_benchmarks", "format_bench"]
 
-#: chapter -> module that defines ``benchmarks(quick)``.
-BENCHMARK_MODULES: dict[str, str] = {
-    "01 skin simulation": "tactile_lib.sim.bench",
-    "02 pre-touch": "tactile_lib.pretouch.bench",
-    "03-04 active learning": "tactile_lib.active.bench",
-    "07 grasp recognition": "tactile_lib.recognition.bench",
-}
+
+def benchmark_modules() -> dict[str, str]:
+    """Chapter label (``"05 attl"``) -> module name, for every ``chNN_*.py`` in this package, sorted."""
+    import pkgutil
+    import re
+
+    out = {}
+    for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
+        m = re.fullmatch(r"ch(\d\d)_(\w+)", info.name)
+        if m:
+            out[f"{m.group(1)} {m.group(2).replace('_', ' ')}"] = f"{__name__}.{info.name}"
+    return out
 
 
 @dataclass(frozen=True)
@@ -76,18 +81,30 @@ def timeit(fn: Callable[[], object], *, repeat: int = 5, number: int = 1) -> flo
 
 
 def run_benchmarks(chapters: list[str] | None = None, *, quick: bool = False) -> list[tuple[str, BenchResult | str]]:
-    """Run the registered benchmarks; returns (chapter, result-or-message) pairs."""
+    """Run the benchmarks of the named chapters (all when ``None``); (chapter, result) pairs.
+
+    Parameters
+    ----------
+    chapters : list of str, optional
+        Chapter numbers or label fragments (``["02", "attl"]``); each must match a module.
+    quick : bool
+        Smaller problem sizes (for a smoke run).
+
+    Raises
+    ------
+    ValueError
+        A name that matches no benchmark module (the message lists the valid labels).
+    """
+    modules = benchmark_modules()
+    if chapters:
+        unknown = [c for c in chapters if not any(c in label for label in modules)]
+        if unknown:
+            raise ValueError(f"no benchmarks match {unknown}; valid chapters: {', '.join(modules)}")
     out: list[tuple[str, BenchResult | str]] = []
-    for chapter, module in BENCHMARK_MODULES.items():
+    for chapter, module in modules.items():
         if chapters and not any(c in chapter for c in chapters):
             continue
-        try:
-            mod = importlib.import_module(module)
-        except ModuleNotFoundError as exc:
-            if exc.name and module.startswith(exc.name):
-                out.append((chapter, f"no benchmarks yet ({module})"))
-                continue
-            raise
+        mod = importlib.import_module(module)
         for res in mod.benchmarks(quick):
             out.append((chapter, res))
     return out

@@ -15,15 +15,15 @@ from __future__ import annotations
 import tempfile
 import time
 
-from ..bench import BenchResult
+from . import BenchResult
 
 __all__ = ["benchmarks", "action_real_time_factor"]
 
 
 def action_real_time_factor(action: str, n_trials: int = 3, objects=(0, 3, 6)) -> float:
     """Simulated seconds per wall second of ``action`` over ``n_trials`` seeds on kaboli-ral objects."""
-    from .actions import run_action
-    from .catalogue import KABOLI_RAL_OBJECTS
+    from ..sim.actions import run_action
+    from ..sim.catalogue import KABOLI_RAL_OBJECTS
 
     run_action(action, KABOLI_RAL_OBJECTS[0], rng=0)          # warm-up (imports, first connect)
     sim = 0.0

@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-from ..bench import BenchResult, timeit
+from . import BenchResult, timeit
 
 __all__ = ["benchmarks"]
 
