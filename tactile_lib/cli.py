@@ -31,9 +31,9 @@ from .runtime import NOTEBOOKS_DIR, SCALES
 
 #: dataset name -> "module:function" that regenerates it in datasets/ with its committed seed
 DATASET_GENERATORS: dict[str, str] = {
-    "kaboli_ral": "tactile_lib.datasets.skin:generate_kaboli_ral",
-    "kaboli_attl": "tactile_lib.datasets.skin:generate_kaboli_attl",
-    "kirby_uskin": "tactile_lib.datasets.uskin:main",
+    "kaboli_ral": "tactile_lib.experiments.skin_datasets:generate_kaboli_ral",
+    "kaboli_attl": "tactile_lib.experiments.skin_datasets:generate_kaboli_attl",
+    "kirby_uskin": "tactile_lib.experiments.grasp_datasets:main",
 }
 
 

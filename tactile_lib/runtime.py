@@ -30,7 +30,6 @@ __all__ = [
     "FIGURES_DIR",
     "recordings_dir",
     "rerun_enabled",
-    "environment_report",
     "atomic_write",
 ]
 
@@ -130,29 +129,6 @@ def recordings_dir() -> Path:
 def rerun_enabled() -> bool:
     """False when ``TACTILE_RERUN=off`` (also ``0``, ``false``, ``no``)."""
     return os.environ.get("TACTILE_RERUN", "on").strip().lower() not in {"off", "0", "false", "no"}
-
-
-def environment_report() -> dict[str, str]:
-    """Versions of the workbook's core packages and a pybullet DIRECT smoke test (for notebook 00)."""
-    import importlib.metadata as md
-    import platform
-
-    report = {"python": platform.python_version(), "scale": SCALE, "rerun logging": "on" if rerun_enabled() else "off"}
-    for pkg in ("numpy", "scipy", "scikit-learn", "torch", "pybullet", "matplotlib", "rerun-sdk", "nbval", "jupyterlab"):
-        try:
-            report[pkg] = md.version(pkg)
-        except md.PackageNotFoundError:
-            report[pkg] = "MISSING"
-    try:
-        import pybullet as p
-
-        cid = p.connect(p.DIRECT)
-        ok = cid >= 0
-        p.disconnect(physicsClientId=cid)
-        report["pybullet DIRECT"] = "ok" if ok else "failed"
-    except Exception as exc:  # report, do not raise: this is a diagnostic
-        report["pybullet DIRECT"] = f"failed ({exc})"
-    return report
 
 
 def atomic_write(path: str | Path, data: bytes) -> Path:

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from tactile_lib.active.atlpp import (ATLPP, TrialOracle, competence_matrix, learning_curves,
+from tactile_lib.experiments.active import learning_curves
+from tactile_lib.active.atlpp import (ATLPP, TrialOracle, competence_matrix,
                                       split_trials, uniform_sampling)
 from tactile_lib.active.synthetic import make_property_blobs
 

@@ -5,7 +5,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from tactile_lib.active.atod import (ATOD, bayes_update, discrimination_curves, expected_confusion,
+from tactile_lib.experiments.active import discrimination_curves
+from tactile_lib.active.atod import (ATOD, bayes_update, expected_confusion,
                                      similarity_matrix)
 from tactile_lib.active.gp import OneVsAllGPC
 from tactile_lib.active.synthetic import make_property_blobs

@@ -8,11 +8,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tactile_lib.active import ATOD, make_property_blobs, samples_to_reach
-from tactile_lib.active.data import load_property_features
-from tactile_lib.active.recording import (discrimination_blueprint, learning_blueprint, log_discrimination_episode,
+from tactile_lib.active import ATOD, make_property_blobs
+from tactile_lib.experiments.active import load_property_features, make_kaboli_ral_standin, samples_to_reach
+from tactile_lib.recording.active import (discrimination_blueprint, learning_blueprint, log_discrimination_episode,
                                           log_learning_step)
-from tactile_lib.active.synthetic import KABOLI_RAL_NAMES, make_kaboli_ral_standin
+from tactile_lib.active.synthetic import KABOLI_RAL_NAMES
 from tactile_lib.recording import read_entity_paths, start_recording
 from tactile_lib.viz.active import (plot_competence, plot_discrimination, plot_learning_curves,
                                     plot_similarity_matrices)
@@ -62,11 +62,11 @@ def test_standin_and_loader():
     assert names == KABOLI_RAL_NAMES and f["thermal"].shape == (9, 4, 20) and f["texture"].shape == (9, 4, 12)
     g, _ = make_kaboli_ral_standin(n_trials=4, rng=0)
     assert all(np.array_equal(f[k], g[k]) for k in f)
-    data = load_property_features("no_such_dataset")
+    data = load_property_features("standin")
     assert data.source == "synthetic stand-in" and "thermal" in data.transformers
     from tactile_lib.datasets import DatasetError
 
-    with pytest.raises(DatasetError):
-        load_property_features("no_such_dataset", allow_standin=False)
+    with pytest.raises(DatasetError):          # a missing dataset is an error, never the stand-in
+        load_property_features("no_such_dataset")
     with pytest.raises(ValueError, match="n_objects"):
         make_property_blobs(0, 3)

@@ -1,6 +1,12 @@
-"""DESIGN.md's dependency direction, checked on the source: runtime <- sim <- features <-
-algorithms <- experiments / recording / viz. The algorithm packages take arrays: they never import
-the simulator or pybullet, so they run unchanged on a user's real recordings."""
+"""DESIGN.md's dependency direction, checked on the source with no exemptions:
+
+    runtime, skin_spec  <-  sim  <-  features  <-  algorithms  <-  datasets  <-  experiments
+                        <-  recording, viz  <-  bench, cli (and the notebooks)
+
+The algorithm packages take arrays: they never import the simulator, pybullet, the file formats,
+the scenarios, the recordings or the figures, so they run unchanged on a user's real recordings.
+A fixture tree with one deliberately wrong import shows that the check can fail.
+"""
 
 import ast
 from pathlib import Path
@@ -8,15 +14,37 @@ from pathlib import Path
 import pytest
 
 LIB = Path(__file__).resolve().parents[1] / "tactile_lib"
-ALGORITHMS = ("features", "pretouch", "active", "transfer", "recognition", "visuotactile")
-# bench modules time whole scenarios and sit beside the command that runs them, above everything
-EXEMPT = {"bench.py"}
+FIXTURE = Path(__file__).resolve().parent / "fixtures" / "architecture" / "tactile_lib"
+
+ALGORITHMS = ("pretouch", "active", "transfer", "recognition", "visuotactile")
+TOP = ("bench", "cli", "notebooks")
+#: layer -> tactile_lib modules it must never import (prefix match on absolute module names)
+FORBIDDEN: dict[str, tuple[str, ...]] = {
+    "runtime": ("sim", "features", *ALGORITHMS, "datasets", "experiments", "recording", "viz", *TOP,
+                "exercises", "graders"),
+    "skin_spec": ("sim", "features", *ALGORITHMS, "datasets", "experiments", "recording", "viz", *TOP,
+                  "exercises", "graders"),
+    "sim": ("features", *ALGORITHMS, "datasets", "experiments", "recording", "viz", *TOP, "exercises", "graders"),
+    "features": ("sim", *ALGORITHMS, "datasets", "experiments", "recording", "viz", *TOP, "exercises", "graders"),
+    **{a: ("sim", "datasets", "experiments", "recording", "viz", *TOP, "exercises", "graders") for a in ALGORITHMS},
+    "datasets": ("sim", "experiments", "recording", "viz", *TOP, "exercises", "graders"),
+    "experiments": ("recording", "viz", *TOP, "exercises", "graders"),
+    "recording": ("viz", *TOP, "exercises", "graders"),
+    "viz": ("recording", *TOP, "exercises", "graders"),
+    "exercises": ("experiments", "recording", "viz", *TOP),
+    "graders": ("experiments", "recording", "viz", *TOP),
+}
+#: third-party packages a layer must never import
+FORBIDDEN_THIRD_PARTY: dict[str, tuple[str, ...]] = {
+    **{layer: ("pybullet",) for layer in ("runtime", "skin_spec", "features", *ALGORITHMS, "datasets")},
+    "viz": ("rerun", "matplotlib.pyplot", "pybullet"),
+}
 
 
-def _imports(path: Path) -> set[str]:
-    """Absolute names of the tactile_lib modules and third-party packages a file imports."""
+def _imports(path: Path, root: Path) -> set[str]:
+    """Absolute names of the modules a file imports (relative imports resolved)."""
     tree = ast.parse(path.read_text(encoding="utf-8"))
-    package = ".".join(path.relative_to(LIB.parent).with_suffix("").parts[:-1])
+    package = ".".join(path.relative_to(root.parent).with_suffix("").parts[:-1])
     out = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
@@ -28,34 +56,53 @@ def _imports(path: Path) -> set[str]:
             else:
                 mod = node.module or ""
             out.add(mod)
+            if node.module is None:                     # "from . import x" may import submodule x
+                out.update(f"{mod}.{alias.name}" for alias in node.names)
     return out
 
 
-def _files(sub: str):
-    folder = LIB / sub
-    return [p for p in folder.rglob("*.py") if p.name not in EXEMPT] if folder.is_dir() else []
+def _layer(path: Path, root: Path) -> str:
+    return path.relative_to(root).with_suffix("").parts[0]
 
 
-def test_import_parser_resolves_relative_imports(tmp_path):
-    names = _imports(LIB / "experiments" / "pretouch.py")
+def violations(root: Path) -> list[str]:
+    """Every import in the tree at ``root`` (a ``tactile_lib`` folder) that DESIGN.md forbids."""
+    bad = []
+    for path in sorted(root.rglob("*.py")):
+        layer = _layer(path, root)
+        names = _imports(path, root)
+        for forbidden in FORBIDDEN.get(layer, ()):
+            target = f"tactile_lib.{forbidden}"
+            for m in sorted(names):
+                if m == target or m.startswith(target + "."):
+                    bad.append(f"{path.relative_to(root)} ({layer}) imports {m}")
+        for pkg in FORBIDDEN_THIRD_PARTY.get(layer, ()):
+            for m in sorted(names):
+                if m == pkg or m.startswith(pkg + "."):
+                    bad.append(f"{path.relative_to(root)} ({layer}) imports {m}")
+    return bad
+
+
+def test_import_parser_resolves_relative_imports():
+    names = _imports(LIB / "experiments" / "pretouch.py", LIB)
     assert "tactile_lib.sim.world" in names and "tactile_lib.pretouch" in names
 
 
-@pytest.mark.parametrize("sub", [s for s in ALGORITHMS if (LIB / s).is_dir()])
-def test_algorithms_never_import_the_simulator(sub):
-    for path in _files(sub):
-        bad = {m for m in _imports(path) if m.startswith(("tactile_lib.sim", "pybullet"))}
-        assert not bad, f"{path.relative_to(LIB)} imports {sorted(bad)}"
+def test_every_module_belongs_to_a_known_layer():
+    layers = {_layer(p, LIB) for p in LIB.rglob("*.py")} - {"__init__"}
+    assert layers <= set(FORBIDDEN) | set(TOP), sorted(layers - set(FORBIDDEN) - set(TOP))
 
 
-def test_simulator_imports_no_algorithm_or_higher_layer():
-    higher = tuple(f"tactile_lib.{s}" for s in ALGORITHMS + ("experiments", "recording", "viz", "datasets"))
-    for path in _files("sim"):
-        bad = {m for m in _imports(path) if m.startswith(higher)}
-        assert not bad, f"{path.relative_to(LIB)} imports {sorted(bad)}"
+def test_the_library_has_no_forbidden_import():
+    assert violations(LIB) == []
 
 
-def test_runtime_and_skin_spec_are_the_bottom():
-    for name in ("runtime.py", "skin_spec.py"):
-        mods = {m for m in _imports(LIB / name) if m.startswith("tactile_lib")}
-        assert mods <= {"tactile_lib.runtime", "tactile_lib"}, (name, mods)
+def test_a_deliberately_wrong_import_is_caught():
+    found = violations(FIXTURE)
+    assert found == ["active/bad_module.py (active) imports tactile_lib.sim.world"], found
+
+
+@pytest.mark.parametrize("layer", sorted(FORBIDDEN))
+def test_each_layer_forbids_the_layers_above_it(layer):
+    """The table itself follows the chain: nothing may import bench, cli or the notebooks."""
+    assert set(TOP) <= set(FORBIDDEN[layer])

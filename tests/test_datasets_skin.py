@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from tactile_lib.datasets import DatasetError, load_dataset
-from tactile_lib.datasets import skin
+from tactile_lib.experiments import skin_datasets as skin
 
 
 @pytest.fixture(scope="module")

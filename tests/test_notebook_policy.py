@@ -66,6 +66,6 @@ def test_notebook_records_under_its_own_stem_and_has_exercises(nb):
     cells = nbformat.read(nb, as_version=4).cells
     code = "\n".join(c.source for c in cells if c.cell_type == "code")
     text = "\n".join(c.source for c in cells if c.cell_type == "markdown")
-    assert f'start_recording("{nb.stem}")' in code
+    assert f'start_recording("{nb.stem}"' in code
     assert "## Exercises" in text or "## Summary and exercises" in text
     assert "check(" in code

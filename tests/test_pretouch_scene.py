@@ -74,7 +74,7 @@ def test_active_finds_objects_in_a_short_scene_run():
 
 
 def test_merge_study_fails_for_touching_objects_and_succeeds_far_apart():
-    from tactile_lib.pretouch.studies import merge_study
+    from tactile_lib.experiments.pretouch import merge_study
 
     rows = merge_study([0.0, 0.12], axes=("x",), n_trials=2, rng=0)
     by_gap = {g: [r["count_correct"] for r in rows if r["gap_m"] == g] for g in (0.0, 0.12)}
@@ -89,8 +89,9 @@ def test_plots_and_recording(tmp_path):
     import pandas as pd
 
     from tactile_lib.recording import read_entity_paths, start_recording
-    from tactile_lib.viz.pretouch import (log_exploration, plot_entropy_curves, plot_exploration,
-                                          plot_merge_study, pretouch_blueprint)
+    from tactile_lib.recording.pretouch import blueprint as pretouch_blueprint
+    from tactile_lib.recording.pretouch import log_exploration
+    from tactile_lib.viz.pretouch import plot_entropy_curves, plot_exploration, plot_merge_study
 
     rows = pretouch_repetition(np.random.default_rng(2), 0, max_moves=20, record_every=10, localise_at=())
     fig = plot_entropy_curves(pd.DataFrame(rows))

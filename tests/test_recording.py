@@ -58,17 +58,26 @@ def test_disabled_recording_is_noop(monkeypatch, tmp_path):
     assert not list(tmp_path.iterdir())
 
 
-def test_blueprint_registry(tmp_path):
+def test_blueprint_is_passed_explicitly_and_nothing_registers_at_import(tmp_path):
     import rerun.blueprint as rrb
 
-    R.register_blueprint("bp_demo", lambda: rrb.Blueprint(rrb.TimeSeriesView(origin="learning")))
-    assert R.blueprint_for("bp_demo") is not None
-    assert R.blueprint_for("nothing_registered") is None
-    rec = R.start_recording("bp_demo", folder=tmp_path)
+    assert not hasattr(R, "register_blueprint") and not hasattr(R, "blueprint_for")
+    rec = R.start_recording("bp_demo", blueprint=rrb.Blueprint(rrb.TimeSeriesView(origin="learning")),
+                            folder=tmp_path)
     rec.log_scalar("learning/acc", 0.1, step=0)
-    rec.close()
-    with pytest.raises(TypeError):
-        R.register_blueprint("x", 3)
+    assert "/learning/acc" in {"/" + p.lstrip("/") for p in R.read_entity_paths(rec.close())}
+
+
+@pytest.mark.parametrize("module,factory", [("start", "blueprint"), ("skin", "blueprint"), ("pretouch", "blueprint"),
+                                            ("active", "learning_blueprint"), ("active", "discrimination_blueprint"),
+                                            ("grasp", "blueprint")])
+def test_every_chapter_module_builds_its_blueprint(module, factory):
+    import importlib
+
+    import rerun.blueprint as rrb
+
+    bp = getattr(importlib.import_module(f"tactile_lib.recording.{module}"), factory)()
+    assert isinstance(bp, rrb.Blueprint)
 
 
 @pytest.mark.parametrize("stem", ["", "a/b", 3])

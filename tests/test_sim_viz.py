@@ -1,4 +1,4 @@
-"""Chapter-01 plotting and rerun helpers (tactile_lib.viz.skin)."""
+"""Chapter-01 plotting (tactile_lib.viz.skin) and rerun helpers (tactile_lib.recording.skin)."""
 
 import numpy as np
 import pytest
@@ -8,6 +8,7 @@ from tactile_lib import skin_spec
 from tactile_lib.recording import read_entity_paths, start_recording
 from tactile_lib.sim import actions
 from tactile_lib.sim.catalogue import KABOLI_RAL_OBJECTS
+from tactile_lib.recording import skin as rs
 from tactile_lib.viz import skin as vz
 
 
@@ -42,8 +43,8 @@ def test_plot_helpers_return_figures():
 def test_log_trial_writes_the_entities(tmp_path):
     spec = KABOLI_RAL_OBJECTS[3]
     cfg = actions.ActionConfig(press_record=0.2)
-    rec = start_recording("01_test_skin", folder=tmp_path)
-    end = vz.log_trial(rec, actions.press(spec, rng=0, config=cfg), spec)
+    rec = start_recording("01_test_skin", blueprint=rs.blueprint(), folder=tmp_path)
+    end = rs.log_trial(rec, actions.press(spec, rng=0, config=cfg), spec)
     path = rec.close()
     assert end > 0
     if path is None:                                          # TACTILE_RERUN=off
@@ -51,4 +52,3 @@ def test_log_trial_writes_the_entities(tmp_path):
     paths = read_entity_paths(path)
     assert {"/world/end_effector", "/skin/cell_0/force", "/skin/cell_6/proximity"} <= {
         p if p.startswith("/") else "/" + p for p in paths}
-    assert vz.skin_blueprint() is not None

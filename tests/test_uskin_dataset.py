@@ -6,11 +6,10 @@ import numpy as np
 import pytest
 
 from tactile_lib.datasets import load_dataset
+from tactile_lib.recognition.procedures import features_table, procedure_features
 from tactile_lib.datasets.uskin import (
     RecordedProcedure,
     drop_invalid_frames,
-    features_table,
-    procedure_features,
     read_hdf5,
     write_hdf5,
 )

@@ -3,7 +3,8 @@
 import numpy as np
 import pandas as pd
 
-from tactile_lib.recording import blueprint_for, read_entity_paths, start_recording
+from tactile_lib.recording import grasp as rg
+from tactile_lib.recording import read_entity_paths, start_recording
 from tactile_lib.recognition import PoseResult
 from tactile_lib.viz import grasp as vg
 
@@ -34,10 +35,9 @@ def test_figures_have_labels():
 
 
 def test_rerun_recording_of_one_procedure(tmp_path):
-    assert blueprint_for(vg.STEM) is not None
     x, poses = fake_procedure()
-    rec = start_recording(vg.STEM, folder=tmp_path)
-    vg.log_procedure(rec, x, 180.0, poses, poses, label="tennis_ball")
+    rec = start_recording("07_shear_grasp_recognition", blueprint=rg.blueprint(), folder=tmp_path)
+    rg.log_procedure(rec, x, 180.0, poses, poses, label="tennis_ball")
     path = rec.close()
     paths = read_entity_paths(path)
     for p in ("/world/gripper", "/world/object", "/world/gripper/taxels", "/world/phase", "/skin/total/normal",

@@ -6,17 +6,17 @@ Arrays in, arrays out: nothing here imports the simulator. Features are dicts
 """
 
 from .atlpp import (ATLPP, STRATEGIES, PairQuery, TrialOracle, competence_matrix, competence_sampling,
-                    learning_curves, random_sampling, samples_to_reach, split_trials, uniform_sampling)
-from .atod import (ACTION_STRATEGIES, ATOD, Episode, bayes_update, discrimination_curves, expected_confusion,
-                   min_confusion_action, random_action, similarity_matrix)
+                    random_sampling, split_trials, uniform_sampling)
+from .atod import (ACTION_STRATEGIES, ATOD, Episode, bayes_update, expected_confusion, min_confusion_action,
+                   random_action, similarity_matrix)
 from .gp import OneVsAllGPC, shannon_entropy
 from .synthetic import make_property_blobs
 
 __all__ = [
     "OneVsAllGPC", "shannon_entropy",
     "ATLPP", "STRATEGIES", "PairQuery", "TrialOracle", "competence_matrix", "competence_sampling",
-    "uniform_sampling", "random_sampling", "learning_curves", "samples_to_reach", "split_trials",
-    "ATOD", "ACTION_STRATEGIES", "Episode", "bayes_update", "discrimination_curves", "expected_confusion",
+    "uniform_sampling", "random_sampling", "split_trials",
+    "ATOD", "ACTION_STRATEGIES", "Episode", "bayes_update", "expected_confusion",
     "min_confusion_action", "random_action", "similarity_matrix",
     "make_property_blobs",
 ]

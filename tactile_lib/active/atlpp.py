@@ -28,13 +28,13 @@ index) pairs.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from sklearn.base import BaseEstimator, clone
+from sklearn.base import BaseEstimator
 
-from ..runtime import check_rng, spawn_rngs
+from ..runtime import check_rng
 from .gp import OneVsAllGPC, check_features, shannon_entropy
 
 __all__ = [
@@ -48,8 +48,6 @@ __all__ = [
     "TrialOracle",
     "split_trials",
     "check_feature_dict",
-    "learning_curves",
-    "samples_to_reach",
 ]
 
 
@@ -487,123 +485,3 @@ class TrialOracle:
             raise LookupError(f"no unused trial left for object {object_index}, property {prop!r}")
         t = left.pop(int(self.rng.integers(len(left))))
         return self.features[prop][int(object_index), t]
-
-
-# --------------------------------------------------------------------------- experiment
-
-def _prepare(features, train, test, transformers):
-    """Apply per-property transformers fitted on the training pool only; returns pool/test dicts."""
-    out = {}
-    for k, a in features.items():
-        n_obj, _, d = a.shape
-        if transformers and k in transformers and transformers[k] is not None:
-            tr = clone(transformers[k])
-            tr.fit(a[np.arange(n_obj)[:, None], train].reshape(-1, d))
-            b = tr.transform(a.reshape(-1, d)).reshape(n_obj, a.shape[1], -1)
-            out[k] = np.asarray(b, float)
-        else:
-            out[k] = a
-    return out
-
-
-def learning_curves(features, *, properties: Sequence[str] | None = None, n_steps: int = 60,
-                    strategies: Sequence[str] = ("competence", "uniform", "random"), n_test: int = 10,
-                    epsilon: float = 0.1, reselect_every: int = 10, transformers=None, property_gp_params=None, rng=None,
-                    repetition: int = 0, labels=None) -> list[dict]:
-    """One repetition of the Fig. 7 study: test accuracy vs collected samples for each strategy.
-
-    Every strategy of a repetition shares the hold-out split and the initial samples (one per
-    object and property, drawn from the training pool); each strategy then collects ``n_steps``
-    samples through a :class:`TrialOracle`. Usable directly with
-    :func:`tactile_lib.experiments.run_repetitions`.
-
-    Parameters
-    ----------
-    features : dict property -> ndarray (n_objects, n_trials, d)
-    properties : properties to learn (default: all, in dict order); accuracy combines them.
-    n_steps : samples collected after the initial ones
-    n_test : held-out trials per object (per property)
-    transformers : dict property -> unfitted scikit-learn transformer, optional
-        Fitted on the training pool of this repetition only (e.g. thermal PCA to 10-D).
-    property_gp_params : dict property -> dict, optional
-        Per-property GP parameters (see :class:`ATLPP`).
-    labels : ndarray (n_objects,), object names (default 0..n_objects-1)
-
-    Returns
-    -------
-    list of dict rows: strategy, step, n_samples, accuracy, object, property, uncertainty, stopped
-    """
-    features = check_feature_dict(features)
-    props = tuple(properties) if properties is not None else tuple(features)
-    for k in props:
-        if k not in features:
-            raise ValueError(f"unknown property {k!r}; features has {sorted(features)}")
-    feats = {k: features[k] for k in props}
-    n_obj = feats[props[0]].shape[0]
-    n_trials = min(a.shape[1] for a in feats.values())
-    labels = np.arange(n_obj) if labels is None else np.asarray(labels)
-    g_split, *g_strat = spawn_rngs(rng, 1 + len(strategies))
-    train, test = split_trials(n_obj, n_trials, n_test, g_split)
-    data = _prepare(feats, train, test, transformers)
-    init_pick = train[np.arange(n_obj), g_split.integers(train.shape[1], size=n_obj)]
-    X0 = {k: data[k][np.arange(n_obj), init_pick] for k in props}
-    y0 = {k: labels.copy() for k in props}
-    Xtest = {k: data[k][np.arange(n_obj)[:, None], test].reshape(-1, data[k].shape[2]) for k in props}
-    ytest = np.repeat(labels, n_test)
-    pool = np.stack([np.setdiff1d(train[c], [init_pick[c]]) for c in range(n_obj)])
-    rows = []
-    for name, g in zip(strategies, g_strat):
-        oracle = TrialOracle(data, pool, rng=g)
-        learner = ATLPP(strategy=name, epsilon=epsilon, reselect_every=reselect_every,
-                        property_gp_params=property_gp_params, random_state=g).fit(X0, y0)
-        stopped = None
-        # cached per-property test log-probabilities: only the refitted property changes per step
-        logp = {k: np.log(np.maximum(learner.models_[k].predict_proba(Xtest[k]), 1e-300)) for k in props}
-
-        def accuracy():
-            total = sum(logp.values())
-            return float(np.mean(learner.classes_[np.argmax(total, axis=1)] == ytest))
-
-        rows.append(dict(strategy=name, step=0, n_samples=n_obj * len(props), accuracy=accuracy(),
-                         object=None, property=None, uncertainty=learner.uncertainty_history_[-1], stopped=False))
-        for step in range(1, n_steps + 1):
-            avail = oracle.available()
-            if not avail.any():
-                break
-            q = learner.query(available=avail)
-            learner.teach(q.object, q.property, oracle.draw(q.object_index, q.property))
-            logp[q.property] = np.log(np.maximum(learner.models_[q.property].predict_proba(Xtest[q.property]), 1e-300))
-            if stopped is None and learner.should_stop():
-                stopped = step
-            rows.append(dict(strategy=name, step=step, n_samples=n_obj * len(props) + step,
-                             accuracy=accuracy(), object=q.object, property=q.property,
-                             uncertainty=learner.uncertainty_history_[-1], stopped=stopped is not None))
-    return rows
-
-
-def samples_to_reach(frame, level: float, *, by: str = "strategy", x: str = "n_samples", y: str = "accuracy",
-                     after=None) -> dict:
-    """Samples each strategy needs for its *mean* learning curve to reach ``level`` (Fig. 7d claim).
-
-    Parameters
-    ----------
-    frame : DataFrame of :func:`learning_curves` rows (several repetitions)
-    level : accuracy in [0, 1]
-    after : optional; only ``x`` values strictly greater than this count (e.g. the initial
-        sample count, which all strategies share)
-
-    Returns
-    -------
-    dict strategy -> first ``x`` at which the mean of ``y`` over repetitions is >= ``level``, or
-    ``None`` when the curve never gets there.
-    """
-    if not 0.0 <= float(level) <= 1.0:
-        raise ValueError(f"level must lie in [0, 1]; received {level}")
-    out = {}
-    for name, g in frame.groupby(by, sort=False):
-        mean = g.groupby(x)[y].mean()
-        if after is not None:
-            mean = mean[mean.index > after]
-        hit = mean.index[mean.to_numpy() >= level]
-        out[name] = int(hit[0]) if len(hit) else None
-    return out

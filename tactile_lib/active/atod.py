@@ -25,14 +25,13 @@ Baseline: ``strategy="random"`` (uniformly random actions).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
 from sklearn.base import BaseEstimator
 
-from ..runtime import check_rng, spawn_rngs
-from .atlpp import ATLPP, TrialOracle, _prepare, check_feature_dict, split_trials
+from ..runtime import check_rng
 from .gp import OneVsAllGPC, check_features
 
 __all__ = [
@@ -44,7 +43,6 @@ __all__ = [
     "bayes_update",
     "ATOD",
     "Episode",
-    "discrimination_curves",
 ]
 
 
@@ -320,58 +318,3 @@ class ATOD(BaseEstimator):
             actions.append(prop)
             scores.append(sc)
         return Episode(actions, np.array(posts), self.classes_, scores)
-
-
-def discrimination_curves(features, *, n_learning_steps: int = 60, max_actions: int = 5, n_test: int = 10,
-                          strategies: Sequence[str] = ("confusion", "random"), epsilon: float = 0.1,
-                          reselect_every: int = 10, transformers=None, property_gp_params=None, rng=None, repetition: int = 0,
-                          labels=None, return_models: bool = False):
-    """One repetition of the Fig. 8d study.
-
-    The robot first learns with AT-LPP (``n_learning_steps`` samples after one per object and
-    property, from the training pool), then discriminates every object once per strategy with
-    ``max_actions`` actions, each action answered by an unused *held-out* trial of that object.
-
-    Returns
-    -------
-    list of dict rows: strategy, object, n_actions, action, correct, map_probability,
-    true_probability (and, with ``return_models``, a tuple (rows, learner, discriminator)).
-    """
-    features = check_feature_dict(features)
-    props = tuple(features)
-    n_obj = features[props[0]].shape[0]
-    n_trials = min(a.shape[1] for a in features.values())
-    if max_actions > n_test * len(props):
-        raise ValueError(f"max_actions={max_actions} needs more held-out trials than n_test={n_test} per action")
-    labels = np.arange(n_obj) if labels is None else np.asarray(labels)
-    g_split, g_learn, *g_strat = spawn_rngs(rng, 2 + len(strategies))
-    train, test = split_trials(n_obj, n_trials, n_test, g_split)
-    data = _prepare(features, train, test, transformers)
-    init_pick = train[np.arange(n_obj), g_split.integers(train.shape[1], size=n_obj)]
-    pool = np.stack([np.setdiff1d(train[c], [init_pick[c]]) for c in range(n_obj)])
-    learner = ATLPP(epsilon=epsilon, reselect_every=reselect_every,
-                        property_gp_params=property_gp_params, random_state=g_learn).fit(
-        {k: data[k][np.arange(n_obj), init_pick] for k in props}, {k: labels.copy() for k in props})
-    oracle = TrialOracle(data, pool, rng=g_learn)
-    for _ in range(n_learning_steps):
-        avail = oracle.available()
-        if not avail.any():
-            break
-        q = learner.query(available=avail)
-        learner.teach(q.object, q.property, oracle.draw(q.object_index, q.property))
-    rows = []
-    disc = None
-    for name, g in zip(strategies, g_strat):
-        disc = ATOD(models=learner.models_, strategy=name, max_actions=max_actions, random_state=g).fit(learner.X_, learner.y_)
-        for c in range(n_obj):
-            test_oracle = TrialOracle(data, test, rng=g)
-            ep = disc.discriminate(lambda prop: test_oracle.draw(c, prop),
-                                   available=lambda: test_oracle.available()[c])
-            ci = int(np.searchsorted(ep.classes, labels[c]))
-            for t, (a, post) in enumerate(zip(ep.actions, ep.posteriors[1:]), start=1):
-                rows.append(dict(strategy=name, object=labels[c], n_actions=t, action=a,
-                                 correct=bool(ep.classes[np.argmax(post)] == labels[c]),
-                                 map_probability=float(post.max()), true_probability=float(post[ci])))
-    if return_models:
-        return rows, learner, disc
-    return rows

@@ -35,7 +35,7 @@ def action_real_time_factor(action: str, n_trials: int = 3, objects=(0, 3, 6)) -
 
 
 def benchmarks(quick: bool) -> list[BenchResult]:
-    from ..datasets import skin
+    from ..experiments import skin_datasets as skin
     from ..sim.catalogue import KABOLI_ATTL_OBJECTS, KABOLI_RAL_OBJECTS
 
     out = []

@@ -13,11 +13,11 @@ import time
 
 import numpy as np
 
-from . import BenchResult, timeit
 from ..pretouch.config import PretouchConfig
 from ..pretouch.grid import OccupancyGrid
 from ..pretouch.planner import ActivePlanner
 from ..pretouch.synthetic import SyntheticWorkspace
+from . import BenchResult, timeit
 
 __all__ = ["benchmarks", "step_time", "study_time"]
 

@@ -14,9 +14,10 @@ import time
 
 import numpy as np
 
-from . import BenchResult, timeit
-from ..active.atlpp import ATLPP, learning_curves
+from ..active.atlpp import ATLPP
 from ..active.synthetic import make_property_blobs
+from ..experiments.active import learning_curves
+from . import BenchResult, timeit
 
 __all__ = ["benchmarks", "paper_study_seconds"]
 

@@ -5,8 +5,9 @@ the same bytes: regenerating a dataset with the same seed reproduces it bit for 
 manifest records the seed, the generator's parameters, the package versions and the npz's
 sha256; :func:`load_dataset` refuses a file whose checksum does not match.
 
-Generators of the chapters' datasets live in submodules (``tactile_lib.datasets.skin``,
-``tactile_lib.datasets.uskin`` ...); this module is only the file format.
+This package holds file formats only: this module the npz + manifest format of the committed
+datasets, submodules the public formats (``tactile_lib.datasets.uskin``: the ARQ-CRISP HDF5 layout).
+The generators, which need the simulator, are scenarios in :mod:`tactile_lib.experiments`.
 """
 
 from __future__ import annotations

@@ -33,8 +33,18 @@ from typing import Any
 import numpy as np
 
 from ..runtime import spawn_rngs
-from .claims import (VERDICTS, Claim, claims_table, clear_claims, format_scoreboard, judge_gain, judge_level,
-                     load_claims, register_claim, registered_claims)
+from .claims import (
+    VERDICTS,
+    Claim,
+    claims_table,
+    clear_claims,
+    format_scoreboard,
+    judge_gain,
+    judge_level,
+    load_claims,
+    register_claim,
+    registered_claims,
+)
 
 __all__ = [
     "run_repetitions",

@@ -50,7 +50,7 @@ import numpy as np
 
 __all__ = ["GraspFeatureConfig", "FeatureSpec", "CONDITIONS", "PHASE_NAMES", "grasp_feature_specs",
            "grasp_features", "feature_types", "columns_for", "check_readings", "taxel_adjacency",
-           "window_phases"]
+           "window_phases", "phase_intervals"]
 
 CONDITIONS = ("dynamic", "short", "static")
 PHASE_NAMES = ("Pick & Lift", "Raise", "Shake & Place")
@@ -222,6 +222,21 @@ def check_readings(readings, rate=None, *, name: str = "readings") -> np.ndarray
     if rate is not None and (isinstance(rate, bool) or not np.isfinite(rate) or rate <= 0):
         raise ValueError(f"rate must be a positive sample rate in Hz; received {rate!r}")
     return x
+
+
+def phase_intervals(phase_edges=(3.0, 11.0)) -> tuple[tuple[str, float, float], ...]:
+    """The procedure's phases as ``(name, start s, end s)`` (kirby-uskin §III-C), the last open-ended.
+
+    Parameters
+    ----------
+    phase_edges : (2,) increasing times, s
+        Where Raise and Shake & Place begin (default :attr:`GraspFeatureConfig.phase_edges`).
+    """
+    e = np.asarray(phase_edges, dtype=float)
+    if e.shape != (len(PHASE_NAMES) - 1,) or not np.all(np.isfinite(e)) or np.any(np.diff(e) <= 0) or e[0] <= 0:
+        raise ValueError(f"phase_edges must be {len(PHASE_NAMES) - 1} increasing positive times (s); received {phase_edges!r}")
+    bounds = np.concatenate([[0.0], e, [np.inf]])
+    return tuple((n, float(a), float(b)) for n, a, b in zip(PHASE_NAMES, bounds[:-1], bounds[1:]))
 
 
 def window_phases(n_windows: int, window_frames: int, rate: float, phase_edges=(3.0, 11.0)) -> np.ndarray:

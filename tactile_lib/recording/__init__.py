@@ -8,8 +8,10 @@ Conventions (DESIGN.md, Recordings)
 * entity paths ``world/...``, ``skin/cell_<k>/<modality>``, ``grid/...``, ``learning/...``,
   ``points/visual``, ``points/tactile``;
 * timelines ``step`` (a sequence: move, query or action index) and ``sim_time`` (seconds);
-* each chapter registers a blueprint with :func:`register_blueprint` so the viewer opens on a
-  sensible layout;
+* each chapter's module here (:mod:`.start` for 00, :mod:`.skin` 01, :mod:`.pretouch` 02,
+  :mod:`.active` 03–04, :mod:`.grasp` 07, ...) holds its ``blueprint()`` and ``log_*`` functions;
+  a notebook passes its layout explicitly: ``start_recording(stem, blueprint=module.blueprint())``.
+  Nothing registers at import time;
 * ``TACTILE_RERUN=off`` turns every call into a no-op. Nothing here ever spawns a viewer: open a
   file with ``rerun recordings/<stem>.rrd``.
 
@@ -19,7 +21,6 @@ The library only writes files. Arrays in, entities out — every helper accepts 
 from __future__ import annotations
 
 import uuid
-from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -30,8 +31,6 @@ __all__ = [
     "APPLICATION_ID",
     "Recording",
     "start_recording",
-    "register_blueprint",
-    "blueprint_for",
     "recording_id_for",
     "probability_colors",
     "read_entity_paths",
@@ -39,25 +38,11 @@ __all__ = [
 
 APPLICATION_ID = "tactile_workbook"
 _NAMESPACE = uuid.UUID("6f6e0f3c-3a55-4b7a-9b8e-7461637469c1")
-_BLUEPRINTS: dict[str, Callable[[], object]] = {}
 
 
 def recording_id_for(stem: str) -> str:
     """Deterministic recording id for a notebook stem (a UUID5 string)."""
     return str(uuid.uuid5(_NAMESPACE, stem))
-
-
-def register_blueprint(stem: str, factory: Callable[[], object]) -> None:
-    """Register ``factory() -> rerun.blueprint.Blueprint`` as the layout for recordings of ``stem``."""
-    if not callable(factory):
-        raise TypeError("factory must be a callable returning a rerun blueprint")
-    _BLUEPRINTS[stem] = factory
-
-
-def blueprint_for(stem: str):
-    """The registered blueprint for ``stem``, or ``None``."""
-    factory = _BLUEPRINTS.get(stem)
-    return factory() if factory is not None else None
 
 
 def probability_colors(p: np.ndarray) -> np.ndarray:
@@ -324,7 +309,7 @@ def start_recording(stem: str, *, blueprint=None, folder: str | Path | None = No
     stem : str
         The notebook stem, e.g. ``"02_pretouch_exploration"``.
     blueprint : rerun.blueprint.Blueprint, optional
-        Layout stored with the file; defaults to the one registered for ``stem``.
+        Layout stored with the file (the chapter module's ``blueprint()``); none by default.
     folder : path, optional
         Defaults to :func:`tactile_lib.runtime.recordings_dir`.
 
@@ -343,8 +328,7 @@ def start_recording(stem: str, *, blueprint=None, folder: str | Path | None = No
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"{stem}.rrd"
     stream = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id_for(stem), send_properties=False)
-    bp = blueprint if blueprint is not None else blueprint_for(stem)
-    stream.save(path, default_blueprint=bp)
+    stream.save(path, default_blueprint=blueprint)
     return Recording(stem, path, stream)
 
 

@@ -13,7 +13,7 @@ import numpy as np
 
 from ..runtime import check_rng
 
-__all__ = ["WorldConfig", "World"]
+__all__ = ["WorldConfig", "World", "environment_report"]
 
 
 @dataclass(frozen=True)
@@ -110,3 +110,28 @@ class World:
             self.close()
         except Exception:
             pass
+
+
+def environment_report() -> dict[str, str]:
+    """Versions of the workbook's core packages and a pybullet DIRECT smoke test (for notebook 00)."""
+    import importlib.metadata as md
+    import platform
+
+    from ..runtime import SCALE, rerun_enabled
+
+    report = {"python": platform.python_version(), "scale": SCALE, "rerun logging": "on" if rerun_enabled() else "off"}
+    for pkg in ("numpy", "scipy", "scikit-learn", "torch", "pybullet", "matplotlib", "rerun-sdk", "nbval", "jupyterlab"):
+        try:
+            report[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            report[pkg] = "MISSING"
+    try:
+        import pybullet as p
+
+        cid = p.connect(p.DIRECT)
+        ok = cid >= 0
+        p.disconnect(physicsClientId=cid)
+        report["pybullet DIRECT"] = "ok" if ok else "failed"
+    except Exception as exc:  # report, do not raise: this is a diagnostic
+        report["pybullet DIRECT"] = f"failed ({exc})"
+    return report

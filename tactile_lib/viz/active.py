@@ -14,11 +14,11 @@ _LABELS = {"competence": "AT-LPP", "confusion": "AT-OD", "uniform": "uniform", "
 
 
 def _new_axes(ax, figsize):
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
 
     if ax is None:
-        fig, ax = plt.subplots(figsize=figsize)
-        return fig, ax
+        fig = Figure(figsize=figsize)
+        return fig, fig.add_subplot()
     return ax.figure, ax
 
 
@@ -63,13 +63,13 @@ def plot_competence(competence, object_names: Sequence[str], properties: Sequenc
 
 def plot_similarity_matrices(similarity: Mapping[str, np.ndarray], object_names: Sequence[str]):
     """One panel per property: the similarity s^k_ij (kaboli-ral Eq. 6, Fig. 8a–c), light = similar."""
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
 
     props = list(similarity)
     mats = [np.asarray(similarity[k], float) for k in props]
     vmax = max(float(m.max()) for m in mats) if mats else 1.0
-    fig, axes = plt.subplots(1, len(props), figsize=(3.3 * len(props) + 2.2, 3.9), squeeze=False,
-                             constrained_layout=True)
+    fig = Figure(figsize=(3.3 * len(props) + 2.2, 3.9), layout="constrained")
+    axes = fig.subplots(1, len(props), squeeze=False)
     for i, (ax, k, m) in enumerate(zip(axes[0], props, mats)):
         im = ax.imshow(m, cmap="gray", vmin=0.0, vmax=vmax)
         ax.set_xticks(range(len(object_names)), object_names, rotation=90, fontsize=7)
@@ -87,9 +87,10 @@ def plot_discrimination(frame):
 
     ``frame``: columns ``strategy``, ``n_actions``, ``correct``, ``map_probability``.
     """
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
 
-    fig, axes = plt.subplots(1, 2, figsize=(8.4, 3.3))
+    fig = Figure(figsize=(8.4, 3.3))
+    axes = fig.subplots(1, 2)
     for name, g in frame.groupby("strategy", sort=False):
         m = g.groupby("n_actions")[["correct", "map_probability"]].mean()
         for ax, col in zip(axes, ["correct", "map_probability"]):

@@ -1,4 +1,4 @@
-"""Chapter 07 plots (matplotlib figures, never shown) and the rerun logging of one procedure.
+"""Chapter 07 plots (matplotlib figures, never shown; the rerun logging is :mod:`tactile_lib.recording.grasp`).
 
 * :func:`plot_taxel_frame` — one tactile imprint like kirby-uskin Fig. 2: normal as colour, shear as
   arrows on the 3 x 6 grid.
@@ -6,21 +6,16 @@
 * :func:`plot_accuracy_boxes` — Fig. 5 analogue: accuracy box plots per classifier and condition.
 * :func:`plot_confusions` — Fig. 6 analogue: leave-one-pose-out confusion matrices.
 * :func:`plot_feature_types` — Table I analogue: accuracy of each feature type for S, N, S & N.
-* :func:`log_procedure` and :func:`grasp_blueprint` — the rerun recording (registered for
-  ``07_shear_grasp_recognition``).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..recording import register_blueprint
+from ..features.grasp import phase_intervals
 
-__all__ = ["plot_taxel_frame", "plot_procedure", "plot_accuracy_boxes", "plot_confusions", "plot_feature_types",
-           "log_procedure", "grasp_blueprint", "STEM"]
+__all__ = ["plot_taxel_frame", "plot_procedure", "plot_accuracy_boxes", "plot_confusions", "plot_feature_types"]
 
-STEM = "07_shear_grasp_recognition"
-_PHASES = (("Pick & Lift", 0.0, 3.0), ("Raise", 3.0, 11.0), ("Shake & Place", 11.0, 30.0))
 
 
 def _new(ax, figsize):
@@ -64,7 +59,7 @@ def plot_procedure(readings, rate: float = 180.0, *, ax=None, title: str = ""):
     s = x.sum(axis=1)
     ax.plot(t, s[:, 2], label="normal  Σz")
     ax.plot(t, np.hypot(s[:, 0], s[:, 1]), label="shear  |Σ(x, y)|")
-    for (name, a, b), c in zip(_PHASES, ("#eeeeee", "#ddeeff", "#ffeedd")):
+    for (name, a, b), c in zip(phase_intervals(), ("#eeeeee", "#ddeeff", "#ffeedd")):
         ax.axvspan(a, min(b, max(t[-1] if t.size else 0, a)), color=c, zorder=0)
         ax.text(a + 0.2, ax.get_ylim()[1] * 0.92, name, fontsize=8)
     ax.set_xlabel("time since first contact (s)")
@@ -141,79 +136,3 @@ def plot_feature_types(type_accuracies, *, selection=None):
     return fig
 
 
-# ------------------------------------------------------------------------------------------ rerun
-
-def grasp_blueprint():
-    """Viewer layout: the 3D scene (gripper, object, taxel arrows), force time series, phase log."""
-    import rerun.blueprint as rrb
-
-    return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Spatial3DView(origin="world", name="gripper and object"),
-            rrb.Vertical(
-                rrb.TimeSeriesView(origin="skin/total", name="summed taxel forces (N)"),
-                rrb.TextLogView(origin="world/phase", name="phase"),
-                row_shares=[3, 1],
-            ),
-            column_shares=[3, 2],
-        ),
-        collapse_panels=True,
-    )
-
-
-register_blueprint(STEM, grasp_blueprint)
-
-
-def log_procedure(rec, readings, rate: float, palm_poses, object_poses, *, every: int = 6,
-                  arrow_scale: float = 0.01, jaw_offset=(-0.025, 0.0, -0.03), pitch: float = 0.0055,
-                  label: str = "") -> None:
-    """Log one procedure to a :class:`tactile_lib.recording.Recording` on the ``sim_time`` timeline.
-
-    Entities: ``world/gripper`` and ``world/object`` (transforms + boxes), ``world/gripper/taxels``
-    (18 force arrows in the gripper frame: shear x along the jaw's width, shear y towards the
-    fingertip, normal into the object; ``arrow_scale`` m per N), ``world/phase`` (phase labels),
-    ``skin/total/normal`` and ``skin/total/shear`` (series) and ``skin/taxel_<p>/normal``.
-
-    Parameters
-    ----------
-    readings : (T, 18, 3) in N at ``rate`` Hz
-    palm_poses, object_poses : (T // every (rounded up), 7) world position (m) + xyzw quaternion,
-        one per ``every`` frames (the committed dataset stores them at 30 Hz, ``every = 6``)
-    jaw_offset : the sensor pad centre in the gripper frame, m (schematic: the jaw moves as it closes)
-    """
-    x = np.asarray(readings, dtype=float)
-    if x.ndim != 3 or x.shape[1:] != (18, 3):
-        raise ValueError(f"readings must have shape (T, 18, 3); received {x.shape}")
-    pp = np.asarray(palm_poses, dtype=float)
-    op = np.asarray(object_poses, dtype=float)
-    n = min(pp.shape[0], op.shape[0], -(-x.shape[0] // every))
-    if pp.ndim != 2 or pp.shape[1] != 7 or op.ndim != 2 or op.shape[1] != 7:
-        raise ValueError(f"palm_poses and object_poses must have shape (n, 7); received {pp.shape}, {op.shape}")
-    t = np.arange(x.shape[0]) / rate
-    s = x.sum(axis=1)
-    rec.log_series("skin/total/normal", t, s[:, 2])
-    rec.log_series("skin/total/shear", t, np.hypot(s[:, 0], s[:, 1]))
-    for p in range(18):
-        rec.log_series(f"skin/taxel_{p}/normal", t, x[:, p, 2])
-    col, row = np.divmod(np.arange(18), 6)
-    origins = np.stack([np.full(18, jaw_offset[0]), jaw_offset[1] + (col - 1) * pitch,
-                        jaw_offset[2] - (row - 2.5) * pitch], axis=1)
-    if rec.enabled:
-        import rerun as rr
-
-        rec.log("world/gripper/jaw", rr.Boxes3D(centers=[[jaw_offset[0] - 0.004, 0, jaw_offset[2]]],
-                                                 half_sizes=[[0.004, 0.009, 0.018]], colors=[[120, 120, 140]]),
-                static=True)
-        rec.log("world/object/marker", rr.Points3D([[0, 0, 0]], radii=0.01, labels=[label] if label else None),
-                static=True)
-    for name, a, _ in _PHASES:
-        if a <= t[-1] if t.size else False:
-            rec.log_text("world/phase", f"{name} ({label})" if label else name, sim_time=a)
-    for k in range(n):
-        i = k * every
-        rec.set_sim_time(i / rate)
-        rec.log_pose("world/gripper", pp[k, :3], pp[k, 3:])
-        rec.log_pose("world/object", op[k, :3], op[k, 3:])
-        v = x[i]
-        vec = arrow_scale * np.stack([v[:, 2], v[:, 0], -v[:, 1]], axis=1)
-        rec.log_arrows("world/gripper/taxels", origins, vec)

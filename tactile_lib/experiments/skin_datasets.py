@@ -35,8 +35,8 @@ import time
 
 import numpy as np
 
-from ..experiments import run_repetitions
-from . import save_dataset
+from ..datasets import save_dataset
+from . import run_repetitions
 
 __all__ = ["N_TRIALS", "RAW_TRIALS", "SEEDS", "simulate_trials", "generate_kaboli_ral", "generate_kaboli_attl",
            "build_arrays", "main"]
@@ -200,7 +200,7 @@ def _generate(name: str, *, rng, n_trials: int, objects, n_jobs: int, folder, pr
     seed = rng if isinstance(rng, int) else None
     desc = (__doc__.split("Arrays (")[1] if "Arrays (" in __doc__ else "")
     save_dataset(name, arrays, seed=seed, params=_params(name, n_trials),
-                 description=f"Simulated {name} skin dataset (tactile_lib.datasets.skin). Arrays (" + desc,
+                 description=f"Simulated {name} skin dataset (tactile_lib.experiments.skin_datasets). Arrays (" + desc,
                  folder=folder)
     return arrays
 
