@@ -119,3 +119,17 @@ def test_empty_scoreboard():
 
 def test_verdicts_are_the_designs_three_plus_qualitative():
     assert cl.VERDICTS == ("holds", "direction only", "does not hold", "qualitative")
+
+
+def test_scoreboard_markdown_lists_every_claim_with_its_verdict(tmp_path, monkeypatch):
+    monkeypatch.delenv("TACTILE_CLAIMS_FILE", raising=False)
+    a = ex.register_claim("kaboli-ral", "a | b", "≈30 %", 0.12, verdict="direction only", interval=(0.02, 0.2))
+    b = ex.register_claim("kirby-uskin", "RF best", "72 %", 0.9, True)
+    md = ex.scoreboard_markdown([a, b], scale="default")
+    rows = [line for line in md.splitlines() if line.startswith("| kaboli") or line.startswith("| kirby")]
+    assert len(rows) == 2 and "a \\| b" in rows[0] and "direction only" in rows[0] and "[0.02, 0.2]" in rows[0]
+    assert "scale `default`" in md and "2 claims: 1 hold, 1 direction only" in md
+    path = ex.write_scoreboard(tmp_path / "figs" / "scoreboard.md", [a, b], scale="paper")
+    assert path.read_text(encoding="utf-8") == ex.scoreboard_markdown([a, b], scale="paper")
+    with pytest.raises(ValueError, match="scale"):
+        ex.scoreboard_markdown([a], scale="")

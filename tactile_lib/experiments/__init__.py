@@ -44,6 +44,8 @@ from .claims import (
     load_claims,
     register_claim,
     registered_claims,
+    scoreboard_markdown,
+    write_scoreboard,
 )
 
 __all__ = [
@@ -58,6 +60,8 @@ __all__ = [
     "VERDICTS",
     "judge_gain",
     "judge_level",
+    "scoreboard_markdown",
+    "write_scoreboard",
 ]
 
 

@@ -49,6 +49,8 @@ __all__ = [
     "load_claims",
     "claims_table",
     "format_scoreboard",
+    "scoreboard_markdown",
+    "write_scoreboard",
 ]
 
 #: The verdicts a claim can have, in scoreboard order.
@@ -358,3 +360,44 @@ def format_scoreboard(claims: Sequence[Claim]) -> str:
         f"{counts['qualitative']} qualitative ({n_qual_hold} observed) — of {len(rows)} claims in this run."
     )
     return "\n".join(body)
+
+
+def scoreboard_markdown(claims: Sequence[Claim], *, scale: str, title: str = "Scoreboard") -> str:
+    """The claims as a Markdown table (paper, claim, paper value, measured, 95 % interval, verdict).
+
+    Parameters
+    ----------
+    claims : sequence of Claim
+    scale : str
+        The scale the run used (``"default"`` or ``"paper"``), stated in the heading.
+    title : str
+        The heading.
+    """
+    if not isinstance(scale, str) or not scale:
+        raise ValueError(f"scale must be a non-empty string; received {scale!r}")
+
+    def cell(text: str) -> str:
+        return str(text).replace("|", "\\|").replace("\n", " ")
+
+    lines = [f"# {title}", "",
+             f"Written by `tactile-workbook run` at scale `{scale}`: every claim the notebooks registered, "
+             "the paper's value and what this run measured. Verdicts: holds (direction and at least half "
+             "the paper's size, or inside its band), direction only, does not hold; qualitative where the "
+             "paper gives no number.", "",
+             "| paper | claim | paper value | measured | 95 % interval | verdict | notebook |",
+             "|---|---|---|---|---|---|---|"]
+    for c in claims:
+        lines.append("| " + " | ".join(cell(x) for x in (c.paper, c.claim, c.paper_value, c.measured,
+                                                            c.interval or "—", _verdict_text(c) + (f" ({c.note})" if c.note else ""),
+                                                            c.source or "—")) + " |")
+    counts = {v: sum(c.verdict == v for c in claims) for v in VERDICTS}
+    lines += ["", f"{len(claims)} claims: {counts['holds']} hold, {counts['direction only']} direction only, "
+                  f"{counts['does not hold']} do not hold, {counts['qualitative']} qualitative."]
+    return "\n".join(lines) + "\n"
+
+
+def write_scoreboard(path: str | Path, claims: Sequence[Claim], *, scale: str) -> Path:
+    """Write :func:`scoreboard_markdown` to ``path`` atomically; returns the path."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return atomic_write(path, scoreboard_markdown(claims, scale=scale).encode("utf-8"))
