@@ -1,8 +1,15 @@
 """BioTac texture descriptors of kaboli-btl §III (Eq. 1–5, Table I) on plain arrays.
 
-The BioTac gives a dynamic-pressure (vibration) signal ``P_AC`` sampled at 2 kHz and ``K = 19``
-impedance-electrode signals ``E_1..E_K`` sampled at 50 Hz. kaboli-btl's descriptor of one sliding
-trial is::
+kaboli-btl §II reports a dynamic-pressure (vibration) signal ``P_AC`` sampled at 2 kHz and ``K = 19``
+impedance-electrode signals ``E_1..E_K`` sampled at 50 Hz. A BioTac as SynTouch ships it delivers
+``P_AC`` at about 2200 Hz, in frames of 22 samples at about 100 Hz, with one sample of ``P_DC``,
+``TAC``, ``TDC`` and of each electrode per frame (:data:`BIOTAC_PAC_RATE`,
+:data:`BIOTAC_FRAME_RATE`, :data:`BIOTAC_PAC_PER_FRAME`). The rates therefore have no default: every
+call names them (``pac_rate=``, ``electrode_rate=``), because a descriptor computed at the wrong rate
+shifts the correlations (the two streams are aligned in time with them) without any error.
+:data:`PAPER_PAC_RATE` and :data:`PAPER_ELECTRODE_RATE` hold the paper's figures for its own data.
+
+kaboli-btl's descriptor of one sliding trial is::
 
     [Mobility(P_AC), Mobility(E_K)_{K=1..19}, Complexity(P_AC), Complexity(E_K)_{K=1..19},
      Pcorr(P_AC, E_K)_{K=1..19}, Scorr(P_AC, E_K)_{K=1..19}]                 -> 78 values
@@ -22,6 +29,11 @@ interpolated onto the ``P_AC`` sample instants ``t = n / pac_rate`` that fall wi
 record ``[0, (n_e - 1) / electrode_rate]`` (sample 0 of both streams is taken to be simultaneous).
 This choice is ours (the paper does not say); nothing of ``P_AC`` is thrown away except samples
 after the last electrode sample.
+
+Input layouts. ``pac`` is either a flat stream ``(n_pac,)`` or the frames of a real BioTac
+``(n_frames, samples_per_frame)`` — ``(n_frames, 22)`` — read in row order (frame by frame), which
+is the time order. The batched call takes an array of equal-length trials or a sequence of trials
+of different lengths (each in either layout).
 
 Mobility unit: per sample of each signal by default (the papers' ``d/dn``); with
 ``per_second=True`` both mobilities are in rad/s, comparable across the two rates.
@@ -48,7 +60,11 @@ from scipy.stats import rankdata
 __all__ = [
     "BIOTAC_N_ELECTRODES",
     "BIOTAC_PAC_RATE",
+    "BIOTAC_FRAME_RATE",
+    "BIOTAC_PAC_PER_FRAME",
     "BIOTAC_ELECTRODE_RATE",
+    "PAPER_PAC_RATE",
+    "PAPER_ELECTRODE_RATE",
     "biotac_feature_names",
     "biotac_descriptor",
     "biotac_descriptors",
@@ -56,10 +72,19 @@ __all__ = [
 
 #: Number of impedance electrodes of the BioTac (kaboli-btl §II).
 BIOTAC_N_ELECTRODES: int = 19
-#: Sampling rate of P_AC, Hz (kaboli-btl §II).
-BIOTAC_PAC_RATE: float = 2000.0
-#: Sampling rate of the electrodes, Hz (kaboli-btl §II).
-BIOTAC_ELECTRODE_RATE: float = 50.0
+#: P_AC samples per frame of a real BioTac (SynTouch BioTac Product Manual: 22 P_AC samples
+#: interleaved with the other channels in each 10 ms frame).
+BIOTAC_PAC_PER_FRAME: int = 22
+#: Frame rate of a real BioTac, Hz (≈ 100 Hz; one P_DC, TAC, TDC and electrode sample per frame).
+BIOTAC_FRAME_RATE: float = 100.0
+#: P_AC sampling rate of a real BioTac, Hz (22 samples per frame × 100 Hz ≈ 2200 Hz).
+BIOTAC_PAC_RATE: float = BIOTAC_PAC_PER_FRAME * BIOTAC_FRAME_RATE
+#: Electrode sampling rate of a real BioTac, Hz (one sample per frame).
+BIOTAC_ELECTRODE_RATE: float = BIOTAC_FRAME_RATE
+#: P_AC rate kaboli-btl §II reports for its recordings, Hz.
+PAPER_PAC_RATE: float = 2000.0
+#: Electrode rate kaboli-btl §II reports for its recordings, Hz.
+PAPER_ELECTRODE_RATE: float = 50.0
 
 _MIN_STEPS = 4
 
@@ -129,13 +154,23 @@ def _descriptor_core(pac, elec, include_activity, per_second, pac_rate, electrod
     return np.concatenate(parts, axis=1)
 
 
+_RATE_HINT = {
+    "pac_rate": f"a real BioTac delivers about {BIOTAC_PAC_RATE:g} Hz (BIOTAC_PAC_RATE); kaboli-btl "
+                f"reports {PAPER_PAC_RATE:g} Hz (PAPER_PAC_RATE)",
+    "electrode_rate": f"a real BioTac delivers about {BIOTAC_ELECTRODE_RATE:g} Hz "
+                      f"(BIOTAC_ELECTRODE_RATE); kaboli-btl reports {PAPER_ELECTRODE_RATE:g} Hz "
+                      f"(PAPER_ELECTRODE_RATE)",
+}
+
+
 def _check_common(include_activity, per_second, pac_rate, electrode_rate):
     for name, flag in (("include_activity", include_activity), ("per_second", per_second)):
         if not isinstance(flag, (bool, np.bool_)):
             raise TypeError(f"{name} must be a bool; received {type(flag).__name__}")
     for name, rate in (("pac_rate", pac_rate), ("electrode_rate", electrode_rate)):
         if rate is None:
-            raise TypeError(f"{name} must be a positive number (Hz); received None")
+            raise TypeError(f"{name} must be given as a positive number (Hz) — it has no default "
+                            f"because the streams are aligned with it; {_RATE_HINT[name]}")
         try:
             _check_rate(rate)
         except (TypeError, ValueError) as exc:
@@ -143,26 +178,49 @@ def _check_common(include_activity, per_second, pac_rate, electrode_rate):
     return float(pac_rate), float(electrode_rate)
 
 
-def biotac_descriptor(pac, electrodes, *, include_activity: bool = False,
-                      per_second: bool = False, pac_rate: float = BIOTAC_PAC_RATE,
-                      electrode_rate: float = BIOTAC_ELECTRODE_RATE) -> np.ndarray:
+def _as_pac(pac, name: str) -> np.ndarray:
+    """One trial's P_AC: (n_pac,) or frames (n_frames, samples_per_frame) -> flat (n_pac,)."""
+    p, _ = as_signal_array(pac, name, axis=0, min_samples=1, ndim=(1, 2))
+    if p.ndim == 2:
+        if p.shape[1] < 1:
+            raise ValueError(f"{name} given as frames must have shape (n_frames, samples_per_frame) "
+                             f"with samples_per_frame >= 1; received shape {p.shape}")
+        p = p.reshape(-1)
+    if p.shape[0] < _MIN_STEPS:
+        raise ValueError(f"{name} needs at least {_MIN_STEPS} samples; received shape {np.shape(pac)}")
+    return p
+
+
+def _as_electrodes(electrodes, name: str) -> np.ndarray:
+    e, _ = as_signal_array(electrodes, name, axis=0, min_samples=_MIN_STEPS, ndim=2)
+    if e.shape[1] < 1:
+        raise ValueError(f"{name} must have shape (n_e, n_electrodes) with at least one "
+                         f"electrode; received shape {e.shape}")
+    return e
+
+
+def biotac_descriptor(pac, electrodes, *, pac_rate: float | None = None,
+                      electrode_rate: float | None = None, include_activity: bool = False,
+                      per_second: bool = False) -> np.ndarray:
     """kaboli-btl descriptor of one sliding trial (Table I; Eq. 1–5).
 
     Parameters
     ----------
-    pac : array_like of shape (n_pac,)
-        Dynamic pressure ``P_AC`` over the trial (any unit; raw BioTac counts are fine),
-        sampled at ``pac_rate``; ``n_pac >= 4``.
+    pac : array_like of shape (n_pac,) or (n_frames, samples_per_frame)
+        Dynamic pressure ``P_AC`` over the trial (any unit; raw BioTac counts are fine), sampled
+        at ``pac_rate``; at least 4 samples. A 2-D array is a BioTac's frames (``(n_frames, 22)``),
+        read frame by frame.
     electrodes : array_like of shape (n_e, n_electrodes)
         Electrode impedances (any unit), sampled at ``electrode_rate``; ``n_e >= 4``;
         ``n_electrodes = 19`` for a BioTac (any number ``>= 1`` is accepted).
+    pac_rate, electrode_rate : float
+        Sampling rates in Hz, required (no default): ≈ 2200 and ≈ 100 for a real BioTac
+        (:data:`BIOTAC_PAC_RATE`, :data:`BIOTAC_ELECTRODE_RATE`), 2000 and 50 in kaboli-btl §II.
+        They align the streams for the correlations (and scale ``per_second``).
     include_activity : bool, default False
         Prepend Activity of ``P_AC`` and of every electrode.
     per_second : bool, default False
         Mobilities in rad/s instead of rad/sample.
-    pac_rate, electrode_rate : float, default 2000 and 50
-        Sampling rates in Hz (kaboli-btl §II); used to align the streams for the correlations
-        (and for ``per_second``).
 
     Returns
     -------
@@ -173,50 +231,95 @@ def biotac_descriptor(pac, electrodes, *, include_activity: bool = False,
     Raises
     ------
     TypeError
-        Non-numeric arrays, non-bool flags, non-numeric rates.
+        Non-numeric arrays, non-bool flags, missing or non-numeric rates.
     ValueError
-        Wrong shapes (``pac`` not 1-D, ``electrodes`` not 2-D), fewer than 4 samples, NaN/inf,
-        non-positive rates, or streams overlapping in fewer than 3 P_AC samples.
+        Wrong shapes (``pac`` not 1-D or 2-D, ``electrodes`` not 2-D), fewer than 4 samples,
+        NaN/inf, non-positive rates, or streams overlapping in fewer than 3 P_AC samples.
+
+    Notes
+    -----
+    A constant electrode (dead, or never touched) gets mobility, complexity and both
+    correlations 0 (see :mod:`tactile_lib.features.hjorth`), never NaN.
     """
     pr, er = _check_common(include_activity, per_second, pac_rate, electrode_rate)
-    p, _ = as_signal_array(pac, "pac", axis=0, min_samples=_MIN_STEPS, ndim=1)
-    e, _ = as_signal_array(electrodes, "electrodes", axis=0, min_samples=_MIN_STEPS, ndim=2)
-    if e.shape[1] < 1:
-        raise ValueError(f"electrodes must have shape (n_e, n_electrodes) with at least one "
-                         f"electrode; received shape {e.shape}")
+    p = _as_pac(pac, "pac")
+    e = _as_electrodes(electrodes, "electrodes")
     return _descriptor_core(p[None], e[None], include_activity, per_second, pr, er)[0]
 
 
-def biotac_descriptors(pac, electrodes, *, include_activity: bool = False,
-                       per_second: bool = False, pac_rate: float = BIOTAC_PAC_RATE,
-                       electrode_rate: float = BIOTAC_ELECTRODE_RATE) -> np.ndarray:
-    """Descriptors of a batch of trials of equal length (vectorised).
+def _trial_list(pac, electrodes) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """Normalise a batch to lists of flat P_AC (n_pac,) and electrodes (n_e, K) per trial."""
+    def is_array(x):
+        return isinstance(x, np.ndarray) and x.dtype != object
+
+    if is_array(pac):
+        if pac.ndim not in (2, 3):
+            raise ValueError(f"pac must have shape (n_trials, n_pac) or (n_trials, n_frames, "
+                             f"samples_per_frame), or be a sequence of trials; received shape {pac.shape}")
+        pacs = [_as_pac(pac[i], f"pac[{i}]") for i in range(pac.shape[0])]
+    elif isinstance(pac, (list, tuple)):
+        pacs = [_as_pac(p, f"pac[{i}]") for i, p in enumerate(pac)]
+    else:
+        raise TypeError(f"pac must be an array of trials or a sequence of per-trial arrays; "
+                        f"received {type(pac).__name__}")
+    if is_array(electrodes):
+        if electrodes.ndim != 3:
+            raise ValueError(f"electrodes must have shape (n_trials, n_e, n_electrodes), or be a "
+                             f"sequence of trials; received shape {electrodes.shape}")
+        elecs = [_as_electrodes(electrodes[i], f"electrodes[{i}]") for i in range(electrodes.shape[0])]
+    elif isinstance(electrodes, (list, tuple)):
+        elecs = [_as_electrodes(e, f"electrodes[{i}]") for i, e in enumerate(electrodes)]
+    else:
+        raise TypeError(f"electrodes must be an array of trials or a sequence of per-trial arrays; "
+                        f"received {type(electrodes).__name__}")
+    if len(pacs) != len(elecs):
+        raise ValueError(f"pac and electrodes must hold the same number of trials; received "
+                         f"{len(pacs)} P_AC trial(s) (pac shape {np.shape(pac) if is_array(pac) else len(pac)}) "
+                         f"and {len(elecs)} electrode trial(s) (electrodes shape "
+                         f"{np.shape(electrodes) if is_array(electrodes) else len(electrodes)})")
+    ks = {e.shape[1] for e in elecs}
+    if len(ks) > 1:
+        raise ValueError(f"every trial must have the same number of electrodes; received {sorted(ks)}")
+    return pacs, elecs
+
+
+def biotac_descriptors(pac, electrodes, *, pac_rate: float | None = None,
+                       electrode_rate: float | None = None, include_activity: bool = False,
+                       per_second: bool = False, n_electrodes: int = BIOTAC_N_ELECTRODES) -> np.ndarray:
+    """Descriptors of a batch of trials, of equal or different lengths (vectorised per length).
 
     Parameters
     ----------
-    pac : array_like of shape (n_trials, n_pac)
-    electrodes : array_like of shape (n_trials, n_e, n_electrodes)
-    include_activity, per_second, pac_rate, electrode_rate
-        As for :func:`biotac_descriptor`.
+    pac : array_like of shape (n_trials, n_pac) or (n_trials, n_frames, samples_per_frame), or a
+          sequence of per-trial arrays of shape (n_pac_i,) or (n_frames_i, samples_per_frame)
+    electrodes : array_like of shape (n_trials, n_e, n_electrodes), or a sequence of per-trial
+          arrays of shape (n_e_i, n_electrodes)
+    pac_rate, electrode_rate, include_activity, per_second
+        As for :func:`biotac_descriptor` (the rates are required and shared by every trial).
+    n_electrodes : int, default 19
+        Only used for the width of an empty result (no trials).
 
     Returns
     -------
     ndarray of shape (n_trials, n_features)
-        Row ``i`` equals ``biotac_descriptor(pac[i], electrodes[i], ...)``.
+        Row ``i`` equals ``biotac_descriptor(pac[i], electrodes[i], ...)``. Trials of the same
+        ``(n_pac, n_e)`` are computed together.
     """
     pr, er = _check_common(include_activity, per_second, pac_rate, electrode_rate)
-    p, _ = as_signal_array(pac, "pac", axis=1, min_samples=_MIN_STEPS, ndim=2)
-    e, _ = as_signal_array(electrodes, "electrodes", axis=1, min_samples=_MIN_STEPS, ndim=3)
-    if e.shape[0] != p.shape[0]:
-        raise ValueError(f"pac and electrodes must hold the same number of trials; received pac "
-                         f"shape {p.shape} and electrodes shape {e.shape}")
-    if e.shape[2] < 1:
-        raise ValueError(f"electrodes must have shape (n_trials, n_e, n_electrodes) with at least "
-                         f"one electrode; received shape {e.shape}")
-    chunk = 16  # bounds the memory of the (chunk, n_electrodes, n_pac) interpolated block
-    rows = [_descriptor_core(p[i:i + chunk], e[i:i + chunk], include_activity, per_second, pr, er)
-            for i in range(0, p.shape[0], chunk)]
-    if not rows:
-        n = len(biotac_feature_names(e.shape[2], include_activity=include_activity))
+    pacs, elecs = _trial_list(pac, electrodes)
+    if not pacs:
+        n = len(biotac_feature_names(n_electrodes, include_activity=include_activity))
         return np.zeros((0, n))
-    return np.concatenate(rows, axis=0)
+    k = elecs[0].shape[1]
+    out = np.empty((len(pacs), len(biotac_feature_names(k, include_activity=include_activity))))
+    groups: dict[tuple[int, int], list[int]] = {}
+    for i, (p, e) in enumerate(zip(pacs, elecs)):
+        groups.setdefault((p.shape[0], e.shape[0]), []).append(i)
+    chunk = 16  # bounds the memory of the (chunk, n_electrodes, n_pac) interpolated block
+    for idx in groups.values():
+        for j in range(0, len(idx), chunk):
+            sel = idx[j:j + chunk]
+            p = np.stack([pacs[i] for i in sel])
+            e = np.stack([elecs[i] for i in sel])
+            out[sel] = _descriptor_core(p, e, include_activity, per_second, pr, er)
+    return out
