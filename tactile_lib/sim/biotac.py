@@ -1,0 +1,538 @@
+"""A BioTac-like fingertip sliding 1 cm over an in-hand object (kaboli-btl §II, §IV).
+
+What a real BioTac delivers (SynTouch BioTac Product Manual; the layout of
+:mod:`tactile_lib.datasets.biotac`): frames at ≈ 100 Hz, each with 22 samples of the dynamic
+pressure ``P_AC`` (≈ 2200 Hz), one sample of the static pressure ``P_DC``, of the thermal channels
+``TAC`` / ``TDC`` and of each of 19 impedance electrodes on the rigid core. This module produces
+exactly that, from a pybullet contact and a sensor model.
+
+The scene (pybullet, DIRECT, own client, 1 kHz)
+-----------------------------------------------
+The object is held still (the Shadow Hand's grasp; a fixed body is enough, as the issue allows),
+its surface a sphere, a cylinder or a flat block (:mod:`tactile_lib.sim.inhand_objects`), with a
+soft contact of stiffness ``k_c = (1/k_object + 1/k_finger)⁻¹`` and the object's damping. The
+fingertip is a sphere of the BioTac's tip radius on two prismatic joints: the sliding joint
+follows a minimum-jerk 1 cm stroke, the normal joint is free and pushed with the trial's normal
+force (a force-controlled press, as a teleoperated finger does), so the finger rides the curved
+surface and sinks into soft objects. pybullet gives the normal force and the indentation.
+
+The sensor model (on a 4 × 2200 Hz grid, then sampled as the device does)
+-------------------------------------------------------------------------
+* **stick-slip.** The skin is a mass ``m_s`` on a tangential spring ``k_t`` (in series with the
+  object's tangential stiffness, ``0.8 k_object`` after Mindlin) dragged by the core. It sticks
+  while the spring force stays below ``μ_s F_n`` and slides against ``μ_k F_n`` otherwise; the
+  skin's contact point ``x_c(t)`` and the friction force come from this relaxation oscillator.
+  The slope of the smoothed texture under the contact adds to both coefficients (climbing an
+  asperity: ``μ_eff ≈ μ + dh/ds``), so nubs and tufts modulate the stick-slip.
+* **texture.** One realisation of the object's height profile (:func:`texture_profile`) is read at
+  ``x_c(t)``, smoothed over the skin's conformity length (the skin follows the surface on scales
+  above its thickness), and turned into a normal-force fluctuation ``k_c h̄`` high-pass filtered by
+  the finger's own mass on the contact spring (``ω₀ = √(k_c / m_finger)``: slow undulations are
+  followed, fast ones press).
+* **P_AC** = band-pass (10–1000 Hz, 2nd-order Butterworth) of ``(F_n + β F_t) / A_p``, Pa, every
+  fourth sample of the 8.8 kHz grid, plus white noise.
+* **P_DC** = fill pressure + ``F_n / A_p``, Pa, once per frame.
+* **electrodes.** The fingertip's own indentation ``F / k_finger`` spreads over the core as a
+  Gaussian of σ² = a² + σ_s² (``a = √(R_eff δ)``, the Hertz contact radius), centred on the contact point shifted by the skin's stretch
+  (core minus skin displacement); it thins the fluid over electrode ``k`` from ``g₀`` to
+  ``g₀ − d_k``, the impedance grows as ``g₀ / g`` and the electrode reads the voltage divider
+  ``V_exc Z / (Z + R_ref)`` (V), once per frame, plus noise. Electrode positions: the BioTac
+  manual's coordinates projected onto the skin surface (as tabulated in the TAMS ``tams_biotac``
+  ROS package), in the finger frame (x distal, z out of the nail side; the pad faces −z).
+* **TAC / TDC.** The heated skin (T₀) touching an object at ambient temperature drops towards the
+  contact temperature of two semi-infinite bodies, weight ``e_obj / (e_obj + e_skin)``, with time
+  constant τ; TDC is that temperature (°C), TAC its negative rate (K/s).
+
+Parameters and their sources are in :class:`BioTacConfig` and :class:`SlideConfig`; where the
+number is our estimate (no datasheet gives it), the attribute says so.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..runtime import check_rng
+from .inhand_objects import InHandObject, object_by_name, texture_profile
+from .world import World, WorldConfig
+
+__all__ = ["ELECTRODE_POSITIONS", "BioTacConfig", "SlideConfig", "BioTacSlide", "simulate_slide",
+           "slide_trajectory"]
+
+#: Electrode positions on the skin surface, m, finger frame (x distal, y lateral, z dorsal; the pad
+#: faces −z). BioTac Product Manual coordinates projected onto the skin, as tabulated in the TAMS
+#: ``tams_biotac`` package (``force.h``); electrodes 1–19 in order.
+ELECTRODE_POSITIONS: np.ndarray = np.array([
+    [0.001368, -0.006690, -0.001538], [-0.002700, -0.004840, -0.005057],
+    [-0.006200, -0.004840, -0.005057], [-0.008000, -0.006829, -0.001538],
+    [-0.010500, -0.004840, -0.005057], [-0.013400, -0.006829, -0.001538],
+    [0.006288, 0.000000, -0.003076], [0.004324, -0.002782, -0.004750],
+    [0.004324, 0.002782, -0.004750], [0.002011, 0.000000, -0.006705],
+    [0.001368, 0.006690, -0.001538], [-0.002700, 0.004840, -0.005057],
+    [-0.006200, 0.004840, -0.005057], [-0.008000, 0.006829, -0.001538],
+    [-0.010500, 0.004840, -0.005057], [-0.013400, 0.006829, -0.001538],
+    [-0.002800, 0.000000, -0.007000], [-0.009800, 0.000000, -0.007000],
+    [-0.013600, 0.000000, -0.007000],
+])
+ELECTRODE_POSITIONS.setflags(write=False)
+
+
+@dataclass(frozen=True)
+class BioTacConfig:
+    """The fingertip and its transducers.
+
+    Attributes
+    ----------
+    frame_rate : float
+        Frames per second, Hz (BioTac manual: ≈ 100 Hz).
+    pac_per_frame : int
+        P_AC samples per frame (BioTac manual: 22 → ≈ 2200 Hz).
+    oversample : int
+        Sensor-model grid per P_AC sample (4 → 8.8 kHz).
+    tip_radius : float
+        Radius of the fingertip, m (the BioTac is ≈ 15 mm wide: 7.5 mm).
+    finger_stiffness : float
+        Normal stiffness of the fluid-filled skin, N/m (our estimate, of the order of a human
+        fingerpad near 1 N: ≈ 1 N/mm, Pawluk & Howe 1999).
+    skin_tangential_stiffness : float
+        Tangential stiffness of the skin on the core, N/m (our estimate, same order as the normal).
+    skin_mass : float
+        Mass of the skin patch that moves in stick-slip, kg (our estimate: ≈ 0.5 g of silicone).
+    skin_damping_ratio : float
+        Damping ratio of the tangential skin mode (our estimate).
+    finger_mass : float
+        Moving mass of the finger pressing on the object, kg (our estimate: BioTac + distal
+        phalanx ≈ 30 g).
+    pressure_area : float
+        Area converting contact force into fluid pressure, m² (our estimate: the pad, ≈ 1.5 cm²).
+    shear_coupling : float
+        Fraction of the tangential force that reaches the fluid pressure (our estimate).
+    pac_band : (float, float)
+        Pass band of P_AC, Hz (AC-coupled, anti-aliased for 2.2 kHz sampling).
+    pac_noise : float
+        P_AC noise, Pa RMS (our estimate: a few counts of ≈ 0.4 Pa).
+    pdc_fill : float
+        P_DC at rest (fill pressure), Pa (our estimate).
+    pdc_noise : float
+        P_DC noise, Pa RMS.
+    fluid_gap : float
+        Fluid thickness between skin and core at rest, m (our estimate: ≈ 2 mm).
+    deformation_spread : float
+        Spread σ_s of the skin's deformation beyond the contact patch, m (our estimate).
+    skin_conformity : float
+        Length below which the skin does not follow the surface, m: the texture is smoothed with a
+        Gaussian of this σ (our estimate: the elastomer skin's thickness, ≈ 0.5 mm, with its
+        fingerprint-like ridges).
+    excitation_voltage, electrode_noise : float
+        Electrode divider excitation and noise, V.
+    skin_temperature, ambient_temperature : float
+        Heated skin and object temperatures, °C.
+    skin_effusivity : float
+        Effusivity of the silicone skin, W·s^½/(m²·K) (k 0.2, ρ 1100, c 1500).
+    thermal_time_constant : float
+        Time constant of the skin's temperature drop, s (our estimate).
+    tdc_noise, tac_noise : float
+        TDC noise (°C) and TAC noise (K/s).
+    """
+
+    frame_rate: float = 100.0
+    pac_per_frame: int = 22
+    oversample: int = 4
+    tip_radius: float = 0.0075
+    finger_stiffness: float = 1000.0
+    skin_tangential_stiffness: float = 800.0
+    skin_mass: float = 5e-4
+    skin_damping_ratio: float = 0.3
+    finger_mass: float = 0.03
+    pressure_area: float = 1.5e-4
+    shear_coupling: float = 0.3
+    pac_band: tuple = (10.0, 1000.0)
+    pac_noise: float = 1.0
+    pdc_fill: float = 5000.0
+    pdc_noise: float = 20.0
+    fluid_gap: float = 2e-3
+    deformation_spread: float = 3e-3
+    skin_conformity: float = 0.5e-3
+    excitation_voltage: float = 3.3
+    electrode_noise: float = 2e-3
+    skin_temperature: float = 35.0
+    ambient_temperature: float = 22.0
+    skin_effusivity: float = math.sqrt(0.2 * 1100 * 1500)
+    thermal_time_constant: float = 1.5
+    tdc_noise: float = 0.02
+    tac_noise: float = 0.05
+
+    def __post_init__(self):
+        for name in ("frame_rate", "tip_radius", "finger_stiffness", "skin_tangential_stiffness",
+                     "skin_mass", "finger_mass", "pressure_area", "fluid_gap", "deformation_spread",
+                     "skin_conformity", "excitation_voltage", "thermal_time_constant", "skin_effusivity"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ValueError(f"{name} must be a positive finite number; received {v!r}")
+        for name in ("pac_per_frame", "oversample"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+                raise ValueError(f"{name} must be a positive int; received {v!r}")
+        lo, hi = self.pac_band
+        if not 0 < lo < hi < self.pac_rate / 2:
+            raise ValueError(f"pac_band must satisfy 0 < low < high < pac_rate / 2; received {self.pac_band}")
+
+    @property
+    def pac_rate(self) -> float:
+        """P_AC sampling rate, Hz (``frame_rate × pac_per_frame``)."""
+        return self.frame_rate * self.pac_per_frame
+
+
+@dataclass(frozen=True)
+class SlideConfig:
+    """The exploratory movement: press, slide 1 cm, hold (kaboli-btl §IV: "slide 1 cm").
+
+    Attributes
+    ----------
+    duration : float
+        Recorded time from first contact, s.
+    press_time : float
+        Time to build up the normal force before the slide starts, s.
+    slide_length : float
+        Stroke, m (kaboli-btl §IV: 1 cm).
+    slide_time : (float, float)
+        Range of the stroke's duration, s, drawn per trial (teleoperated: not repeatable; our
+        estimate, peak speeds 2.7–4.7 cm/s, within human exploratory speeds).
+    normal_force : (float, float)
+        Range of the pressing force, N, drawn per trial (our estimate of a light exploratory touch).
+    contact_spread : float
+        Standard deviation of where on the pad the object is touched, m (in-hand pose varies).
+    physics_rate : float
+        pybullet steps per second, Hz.
+    """
+
+    duration: float = 1.0
+    press_time: float = 0.15
+    slide_length: float = 0.01
+    slide_time: tuple = (0.4, 0.7)
+    normal_force: tuple = (0.6, 1.4)
+    contact_spread: float = 1.5e-3
+    physics_rate: float = 1000.0
+
+    def __post_init__(self):
+        if not (0 < self.press_time < self.duration <= 10.0):
+            raise ValueError(f"need 0 < press_time < duration <= 10 s; received press_time="
+                             f"{self.press_time}, duration={self.duration}")
+        lo, hi = self.slide_time
+        if not 0 < lo <= hi or self.press_time + hi > self.duration:
+            raise ValueError(f"slide_time must be a range (low, high) with press_time + high <= duration;"
+                             f" received {self.slide_time}")
+        flo, fhi = self.normal_force
+        if not 0 < flo <= fhi:
+            raise ValueError(f"normal_force must be a positive range (low, high); received {self.normal_force}")
+        if not self.slide_length > 0 or not self.physics_rate >= 200:
+            raise ValueError("slide_length must be positive and physics_rate at least 200 Hz")
+
+
+@dataclass
+class BioTacSlide:
+    """One simulated slide, in the frame layout of a real BioTac.
+
+    Attributes
+    ----------
+    object_name : str
+    pac : ndarray of shape (n_frames, 22)
+        Dynamic pressure, Pa, at ``pac_rate`` (row = frame).
+    pdc : ndarray of shape (n_frames,)
+        Static pressure, Pa.
+    tac : ndarray of shape (n_frames,)
+        Negative rate of the skin temperature, K/s.
+    tdc : ndarray of shape (n_frames,)
+        Skin temperature, °C.
+    electrodes : ndarray of shape (n_frames, 19)
+        Electrode voltages, V.
+    frame_rate, pac_rate : float
+        Hz.
+    finger_positions : ndarray of shape (n_frames, 3)
+        Fingertip centre in the world, m.
+    normal_force, tangential_force : ndarray of shape (n_frames,)
+        Contact forces on the skin, N (the tangential one from the stick-slip model).
+    params : dict
+        The trial's random draws (normal force, slide time, contact point) and derived values.
+    """
+
+    object_name: str
+    pac: np.ndarray
+    pdc: np.ndarray
+    tac: np.ndarray
+    tdc: np.ndarray
+    electrodes: np.ndarray
+    frame_rate: float
+    pac_rate: float
+    finger_positions: np.ndarray
+    normal_force: np.ndarray
+    tangential_force: np.ndarray
+    params: dict = field(default_factory=dict)
+
+    @property
+    def pac_stream(self) -> np.ndarray:
+        """P_AC as one stream, shape (n_frames * 22,)."""
+        return self.pac.reshape(-1)
+
+    @property
+    def frame_times(self) -> np.ndarray:
+        """Seconds since first contact of each frame, shape (n_frames,)."""
+        return np.arange(self.pac.shape[0]) / self.frame_rate
+
+    @property
+    def pac_times(self) -> np.ndarray:
+        """Seconds since first contact of each P_AC sample, shape (n_frames * 22,)."""
+        return np.arange(self.pac.size) / self.pac_rate
+
+
+def _minjerk(s):
+    s = np.clip(s, 0.0, 1.0)
+    return s ** 3 * (10 - 15 * s + 6 * s * s)
+
+
+def slide_trajectory(t, slide_time: float, config: SlideConfig | None = None) -> np.ndarray:
+    """Position of the finger's core along the stroke at times ``t`` (s), m, shape of ``t``:
+    ``0`` before ``press_time``, then a minimum-jerk stroke of ``slide_length`` lasting
+    ``slide_time`` s, then held."""
+    cfg = config or SlideConfig()
+    t = np.asarray(t, dtype=float)
+    return cfg.slide_length * _minjerk((t - cfg.press_time) / slide_time)
+
+
+def _spawn_object(world: World, obj: InHandObject, k_c: float) -> tuple[int, float]:
+    p = world.p
+    r = obj.radius
+    if obj.shape == "sphere":
+        col = world.call("createCollisionShape", p.GEOM_SPHERE, radius=r)
+        orn = [0, 0, 0, 1]
+    elif obj.shape == "cylinder":  # axis along y, across the stroke
+        col = world.call("createCollisionShape", p.GEOM_CYLINDER, radius=r, height=0.08)
+        orn = p.getQuaternionFromEuler((math.pi / 2, 0, 0))
+    else:
+        col = world.call("createCollisionShape", p.GEOM_BOX, halfExtents=[0.04, 0.03, r])
+        orn = [0, 0, 0, 1]
+    body = world.call("createMultiBody", baseMass=0.0, baseCollisionShapeIndex=col,
+                      basePosition=[0, 0, 0], baseOrientation=orn)
+    world.call("changeDynamics", body, -1, contactStiffness=k_c, contactDamping=obj.material.damping,
+               lateralFriction=obj.material.kinetic_friction)
+    return body, r   # top of the surface at z = r
+
+
+def _spawn_finger(world: World, cfg: BioTacConfig, base, k_c: float, damping: float, mu: float) -> int:
+    p = world.p
+    tip = world.call("createCollisionShape", p.GEOM_SPHERE, radius=cfg.tip_radius)
+    finger = world.call(
+        "createMultiBody", baseMass=0.0, baseCollisionShapeIndex=-1, basePosition=list(base),
+        linkMasses=[cfg.finger_mass, cfg.finger_mass], linkCollisionShapeIndices=[-1, tip],
+        linkVisualShapeIndices=[-1, -1], linkPositions=[[0, 0, 0], [0, 0, 0]],
+        linkOrientations=[[0, 0, 0, 1]] * 2, linkInertialFramePositions=[[0, 0, 0]] * 2,
+        linkInertialFrameOrientations=[[0, 0, 0, 1]] * 2, linkParentIndices=[0, 1],
+        linkJointTypes=[p.JOINT_PRISMATIC] * 2, linkJointAxis=[[1, 0, 0], [0, 0, 1]],
+    )
+    # the contact's stiffness and damping are set on the object alone (pybullet combines the two
+    # bodies' values when both are set)
+    world.call("changeDynamics", finger, 1, lateralFriction=mu, linearDamping=0.0, angularDamping=0.0)
+    world.call("setJointMotorControl2", finger, 1, p.VELOCITY_CONTROL, targetVelocity=0, force=0)
+    return finger
+
+
+def _stick_slip(xb, vb, fn, k_t, m, c, mu_s, mu_k, dt, slope, dx, s_offset):
+    """Skin contact point x_c, the tangential force and the slip flags for a core path ``xb``.
+
+    ``slope`` (shape (n_s,)) is the smoothed surface slope on a grid of spacing ``dx``
+    starting ``s_offset`` before the first contact point; it adds to both friction coefficients
+    (the geometric friction of climbing an asperity, μ_eff ≈ μ + dh/ds for small slopes).
+    """
+    n = xb.shape[0]
+    xc = np.empty(n)
+    ft = np.empty(n)
+    slip = np.zeros(n, dtype=bool)
+    x0 = float(xb[0])
+    x, v = x0, 0.0
+    n_s = slope.shape[0]
+    stuck = True
+    for i in range(n):
+        j = int((x - x0 + s_offset) / dx)
+        th = slope[j if j < n_s else n_s - 1] if j >= 0 else slope[0]
+        f_spring = k_t * (xb[i] - x) + c * (vb[i] - v)
+        F = fn[i]
+        lim_s = max(mu_s + th, 0.05) * F
+        lim_k = max(mu_k + th, 0.05) * F
+        if stuck:
+            if abs(f_spring) > lim_s:
+                stuck = False
+            else:
+                v = 0.0
+        if not stuck:
+            fric = -lim_k * (1.0 if v > 0 else -1.0 if v < 0 else math.copysign(1.0, f_spring))
+            v_new = v + dt * (f_spring + fric) / m
+            if v != 0.0 and v_new * v <= 0.0 and abs(k_t * (xb[i] - x)) <= lim_s:
+                v_new = 0.0
+                stuck = True
+            elif v == 0.0 and v_new * f_spring < 0.0:
+                v_new = 0.0
+                stuck = True
+            v = v_new
+            x += dt * v
+            slip[i] = not stuck
+        xc[i] = x
+        ft[i] = k_t * (xb[i] - x) + c * (vb[i] - v)
+    return xc, ft, slip
+
+
+def _butter_band(lo, hi, fs):
+    from scipy.signal import butter
+
+    return butter(2, [lo, hi], btype="bandpass", fs=fs, output="sos")
+
+
+def simulate_slide(obj: str | InHandObject, *, rng=None, sensor: BioTacConfig | None = None,
+                   slide: SlideConfig | None = None) -> BioTacSlide:
+    """Simulate one 1 cm slide of the BioTac-like fingertip over ``obj`` and record it.
+
+    Parameters
+    ----------
+    obj : str or InHandObject
+        One of :data:`tactile_lib.sim.inhand_objects.OBJECT_NAMES`.
+    rng : None, int or numpy Generator
+        Source of the trial's draws (force, speed, contact point, texture realisation) and of the
+        sensor noise; the same seed gives the same numbers.
+    sensor, slide : BioTacConfig, SlideConfig, optional
+
+    Returns
+    -------
+    BioTacSlide
+        ``round(duration × frame_rate)`` frames.
+    """
+    o = object_by_name(obj) if isinstance(obj, str) else obj
+    if not isinstance(o, InHandObject):
+        raise TypeError(f"obj must be an object name or InHandObject; received {type(obj).__name__}")
+    g = check_rng(rng)
+    cfg = sensor or BioTacConfig()
+    scfg = slide or SlideConfig()
+    if not isinstance(cfg, BioTacConfig) or not isinstance(scfg, SlideConfig):
+        raise TypeError("sensor must be a BioTacConfig and slide a SlideConfig")
+    mat = o.material
+    f_target = float(g.uniform(*scfg.normal_force))
+    t_slide = float(g.uniform(*scfg.slide_time))
+    contact0 = np.array([-0.006 + scfg.contact_spread * g.normal(), scfg.contact_spread * g.normal(),
+                         -cfg.tip_radius])
+    k_c = 1.0 / (1.0 / mat.stiffness + 1.0 / cfg.finger_stiffness)
+
+    # --- pybullet: the press and the stroke -------------------------------------------------
+    dt_phys = 1.0 / scfg.physics_rate
+    n_phys = int(round(scfg.duration * scfg.physics_rate))
+    x0 = -scfg.slide_length / 2
+    world = World(WorldConfig(time_step=dt_phys, gravity=0.0, solver_iterations=20), rng=g)
+    try:
+        p = world.p
+        body, top = _spawn_object(world, o, k_c)
+        base = (x0, 0.0, top + cfg.tip_radius)
+        finger = _spawn_finger(world, cfg, base, k_c, mat.damping, mat.kinetic_friction)
+        t_phys = (np.arange(n_phys) + 1) * dt_phys
+        xs = x0 + slide_trajectory(t_phys, t_slide, scfg)
+        ramp = np.clip(t_phys / (0.7 * scfg.press_time), 0.0, 1.0)
+        xb = np.empty(n_phys)
+        zb = np.empty(n_phys)
+        fn = np.zeros(n_phys)
+        pen = np.zeros(n_phys)
+        for i in range(n_phys):
+            world.call("setJointMotorControl2", finger, 0, p.POSITION_CONTROL,
+                       targetPosition=float(xs[i] - x0), force=50.0, positionGain=0.5)
+            world.call("applyExternalForce", finger, 1, [0.0, 0.0, -f_target * float(ramp[i])],
+                       [0.0, 0.0, 0.0], p.LINK_FRAME)
+            world.step(1)
+            js = world.call("getJointStates", finger, [0, 1])
+            xb[i] = x0 + js[0][0]
+            zb[i] = js[1][0]
+            cps = world.call("getContactPoints", finger, body, 1, -1)
+            if cps:
+                fn[i] = sum(c[9] for c in cps)
+                pen[i] = max(0.0, -min(c[8] for c in cps))
+    finally:
+        world.close()
+
+    # --- the sensor model on the fine grid -------------------------------------------------
+    fs = cfg.pac_rate * cfg.oversample
+    n_frames = int(round(scfg.duration * cfg.frame_rate))
+    n_fine = n_frames * cfg.pac_per_frame * cfg.oversample
+    t = np.arange(n_fine) / fs
+    xb_f = np.interp(t, t_phys, xb)
+    vb_f = np.gradient(xb_f, 1.0 / fs)
+    fn_f = np.maximum(np.interp(t, t_phys, fn), 0.0)
+    pen_f = np.interp(t, t_phys, pen)
+
+
+    # contact patch (Hertz) and the texture under it
+    r_obj = math.inf if o.shape == "box" else o.radius
+    r_eff = 1.0 / (1.0 / cfg.tip_radius + (0.0 if math.isinf(r_obj) else 1.0 / r_obj))
+    depth = float(np.median(pen_f[t > scfg.press_time])) if np.any(fn_f > 0) else 0.0
+    a = min(math.sqrt(max(r_eff * depth, 0.0)), 0.9 * cfg.tip_radius)
+    dx = 2e-5
+    s0 = float(g.uniform(0.0, 0.005))
+    span = scfg.slide_length + 0.01 + 2 * s0
+    h = texture_profile(o.texture, span, dx, rng=g)
+    sig = cfg.skin_conformity / dx
+    half = int(math.ceil(4 * sig))
+    kern = np.exp(-0.5 * (np.arange(-half, half + 1) / sig) ** 2)
+    h_bar = np.convolve(np.pad(h, half, mode="edge"), kern / kern.sum(), mode="valid")
+    slope = np.gradient(h_bar, dx)
+
+    k_t = 1.0 / (1.0 / cfg.skin_tangential_stiffness + 1.0 / (0.8 * mat.stiffness))
+    c_t = 2.0 * cfg.skin_damping_ratio * math.sqrt(k_t * cfg.skin_mass)
+    xc, ft, slipping = _stick_slip(xb_f, vb_f, fn_f, k_t, cfg.skin_mass, c_t, mat.static_friction,
+                                   mat.kinetic_friction, 1.0 / fs, slope, dx, s0 + 0.005)
+    s = xc - xc[0] + s0 + 0.005
+    h_t = np.interp(s, np.arange(h_bar.size) * dx, h_bar)
+    from scipy.signal import bilinear, lfilter
+
+    w0 = math.sqrt(k_c / cfg.finger_mass)
+    bz, az = bilinear([1.0, 0.0, 0.0], [1.0, 2 * 0.5 * w0, w0 * w0], fs=fs)
+    contact = fn_f > 0
+    f_tex = lfilter(bz, az, k_c * (h_t - h_t[0])) * contact
+    force = np.maximum(fn_f + f_tex, 0.0) * contact
+    ft = ft * contact
+
+    # P_AC
+    from scipy.signal import sosfilt
+
+    raw = (force + cfg.shear_coupling * np.abs(ft)) / cfg.pressure_area
+    pac_f = sosfilt(_butter_band(cfg.pac_band[0], cfg.pac_band[1], fs), raw - raw[0])
+    pac = pac_f[::cfg.oversample] + cfg.pac_noise * g.normal(size=n_fine // cfg.oversample)
+    pac = pac.reshape(n_frames, cfg.pac_per_frame)
+
+    # once-per-frame channels: sampled at the frame's first P_AC instant
+    idx = np.arange(n_frames) * cfg.pac_per_frame * cfg.oversample
+    f_frame = force[idx]
+    pdc = cfg.pdc_fill + f_frame / cfg.pressure_area + cfg.pdc_noise * g.normal(size=n_frames)
+    stretch = (xb_f - xc)[idx]
+    centre = contact0[None, :] + np.outer(-stretch, [1.0, 0.0, 0.0])
+    d2 = np.sum((ELECTRODE_POSITIONS[None, :, :] - centre[:, None, :]) ** 2, axis=2)
+    spread2 = a * a + cfg.deformation_spread ** 2
+    indent = (f_frame / cfg.finger_stiffness)[:, None] * np.exp(-0.5 * d2 / spread2)
+    gap = np.maximum(cfg.fluid_gap - indent, 0.1 * cfg.fluid_gap)
+    z0 = 1.0 + 0.1 * np.sin(np.arange(1, 20) * 2.39996)   # fixed per-electrode spread of this sensor
+    z = z0[None, :] * cfg.fluid_gap / gap
+    electrodes = cfg.excitation_voltage * z / (z + 1.0)
+    electrodes = electrodes + cfg.electrode_noise * g.normal(size=electrodes.shape)
+
+    # thermal
+    e_obj = mat.effusivity
+    w = e_obj / (e_obj + cfg.skin_effusivity)
+    tf = idx / fs
+    drop = (cfg.skin_temperature - cfg.ambient_temperature) * w
+    tdc = cfg.skin_temperature - drop * (1.0 - np.exp(-tf / cfg.thermal_time_constant))
+    tac = drop / cfg.thermal_time_constant * np.exp(-tf / cfg.thermal_time_constant)
+    tdc = tdc + cfg.tdc_noise * g.normal(size=n_frames)
+    tac = tac + cfg.tac_noise * g.normal(size=n_frames)
+
+    zf = np.interp(tf, t_phys, zb)
+    positions = np.stack([xb_f[idx], np.zeros(n_frames), base[2] + zf], axis=1)
+    params = {"normal_force": f_target, "slide_time": t_slide, "contact_x": float(contact0[0]),
+              "contact_y": float(contact0[1]), "contact_radius": a, "indentation": depth,
+              "slip_fraction": float(np.mean(slipping[t > scfg.press_time])),
+              "contact_stiffness": k_c}
+    return BioTacSlide(o.name, pac, pdc, tac, tdc, electrodes, cfg.frame_rate, cfg.pac_rate,
+                       positions, f_frame, ft[idx], params)
