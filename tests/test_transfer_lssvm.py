@@ -1,0 +1,179 @@
+"""LS-SVM and multi-model transfer (kaboli-btl Eq. 6-7): known answers, LOO vs refits, λ properties."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from sklearn.exceptions import NotFittedError
+from sklearn.linear_model import LogisticRegression
+from sklearn.svm import LinearSVC
+from sklearn.utils.estimator_checks import check_estimator
+
+from tactile_lib.transfer.lssvm import (
+    LSSVMClassifier,
+    MultiModelTransferLSSVM,
+    loo_predictions,
+    lssvm_solve,
+    prior_matrix,
+    project_to_ball,
+)
+
+
+@pytest.mark.parametrize("C,w", [(1.0, 2 / 3), (2.0, 0.8)])
+def test_closed_form_matches_hand_solved_system(C, w):
+    """x = (-1, 1), y = (-1, 1): ∂/∂b gives b = 0; ∂/∂w gives w + 2C(w - 1) = 0 -> w = 2C/(1+2C)."""
+    m = LSSVMClassifier(C=C).fit([[-1.0], [1.0]], [0, 1])
+    assert m.coef_ == pytest.approx(np.array([[w]]))
+    assert m.intercept_ == pytest.approx(np.array([0.0]), abs=1e-12)
+    np.testing.assert_array_equal(m.predict([[-0.2], [0.3]]), [0, 1])
+
+
+def test_dual_equals_primal_normal_equations():
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(15, 4))
+    y = np.sign(rng.normal(size=15))
+    C = 0.7
+    _, b, w = lssvm_solve(X, y, C)
+    # primal: [X'X + I/C, X'1; 1'X, T] [w; b] = [X'y; 1'y]
+    A = np.block([[X.T @ X + np.eye(4) / C, X.sum(0)[:, None]], [X.sum(0)[None, :], np.array([[15.0]])]])
+    sol = np.linalg.solve(A, np.concatenate([X.T @ y, [y.sum()]]))
+    np.testing.assert_allclose(w[0], sol[:4], rtol=1e-10)
+    assert b[0] == pytest.approx(sol[4])
+
+
+def _refit_loo(X, Y, C, W=None, lam=None):
+    out = np.empty_like(Y)
+    for i in range(X.shape[0]):
+        keep = np.arange(X.shape[0]) != i
+        wp = np.zeros(X.shape[1]) if W is None else lam @ W
+        _, b, v = lssvm_solve(X[keep], Y[keep] - X[keep] @ wp, C)
+        out[i] = X[i] @ (wp + v[0]) + b[0]
+    return out
+
+
+@pytest.mark.parametrize("with_prior", [False, True])
+def test_loo_formula_equals_explicit_refits(with_prior):
+    rng = np.random.default_rng(1)
+    X = rng.normal(size=(9, 5))
+    Y = np.sign(rng.normal(size=9))
+    W = rng.normal(size=(3, 5)) if with_prior else None
+    lam = np.array([0.5, -0.3, 0.2]) if with_prior else None
+    fast = loo_predictions(X, Y, 1.3, W, lam)
+    np.testing.assert_allclose(fast, _refit_loo(X, Y, 1.3, W, lam), rtol=1e-9, atol=1e-12)
+
+
+def test_fitted_transfer_model_solves_eq6():
+    """Given its λ, the fitted model is the minimiser of Eq. 6 (checked through its normal equations)."""
+    rng = np.random.default_rng(2)
+    X = rng.normal(size=(12, 4))
+    y = (X[:, 0] + 0.3 * rng.normal(size=12) > 0).astype(int)
+    priors = rng.normal(size=(3, 4))
+    C = 0.5
+    m = MultiModelTransferLSSVM(priors=priors, C=C).fit(X, y)
+    lam = m.lambdas_[0]
+    assert np.linalg.norm(lam) <= 1 + 1e-12
+    wp = lam @ priors
+    t = np.where(y == 1, 1.0, -1.0)
+    w, b = m.coef_[0], m.intercept_[0]
+    r = t - X @ w - b
+    np.testing.assert_allclose((w - wp) - C * X.T @ r, 0.0, atol=1e-9)   # ∂/∂w of Eq. 6
+    assert r.sum() == pytest.approx(0.0, abs=1e-9)                         # ∂/∂b
+
+
+def test_zero_lambda_is_plain_lssvm():
+    rng = np.random.default_rng(3)
+    X = rng.normal(size=(20, 6))
+    y = rng.integers(0, 3, size=20)
+    plain = LSSVMClassifier(C=2.0).fit(X, y)
+    for priors in (None, np.zeros((4, 6))):
+        t = MultiModelTransferLSSVM(priors=priors, C=2.0).fit(X, y)
+        np.testing.assert_allclose(t.coef_, plain.coef_, atol=1e-12)
+        np.testing.assert_allclose(t.intercept_, plain.intercept_, atol=1e-12)
+        assert not np.any(t.lambdas_)
+    Y = np.where(y[:, None] == np.arange(3), 1.0, -1.0)
+    np.testing.assert_allclose(loo_predictions(X, Y, 2.0, np.ones((2, 6)), np.zeros((3, 2))),
+                               loo_predictions(X, Y, 2.0), atol=1e-12)
+
+
+def test_prior_identical_to_target_gets_largest_weight_and_norm_bound():
+    rng = np.random.default_rng(4)
+    d = 8
+    w_true = rng.normal(size=d)
+    priors = np.vstack([rng.normal(size=(4, d)), w_true, rng.normal(size=(1, d))])  # index 4 is the task
+    gains = []
+    for seed in range(5):
+        g = np.random.default_rng(seed)
+        X = g.normal(size=(6, d))
+        y = (X @ w_true > 0).astype(int)
+        if len(set(y)) < 2:
+            continue
+        for loss in ("hinge", "squared_hinge"):
+            m = MultiModelTransferLSSVM(priors=priors, C=1.0, loss=loss).fit(X, y)
+            lam = m.lambdas_[0]
+            assert np.linalg.norm(lam) <= 1 + 1e-12
+            assert int(np.argmax(lam)) == 4, (seed, loss, lam)
+            Xt = g.normal(size=(400, d))
+            yt = (Xt @ w_true > 0).astype(int)
+            gains.append(m.score(Xt, yt) - LSSVMClassifier(C=1.0).fit(X, y).score(Xt, yt))
+    assert np.mean(gains) > 0.05
+
+
+def test_lambda_norm_bound_always():
+    rng = np.random.default_rng(5)
+    for _ in range(10):
+        X = rng.normal(size=(rng.integers(3, 12), 5)) * rng.uniform(0.1, 50)
+        y = np.arange(X.shape[0]) % 3
+        m = MultiModelTransferLSSVM(priors=rng.normal(size=(6, 5)) * rng.uniform(0.1, 30)).fit(X, y)
+        assert np.all(np.linalg.norm(m.lambdas_, axis=1) <= 1 + 1e-12)
+        assert np.all(np.isfinite(m.coef_))
+    assert project_to_ball(np.array([3.0, 4.0])) == pytest.approx([0.6, 0.8])
+    assert project_to_ball(np.array([0.3, 0.4])) == pytest.approx([0.3, 0.4])
+
+
+def test_sklearn_linear_models_as_priors():
+    rng = np.random.default_rng(6)
+    Xp = rng.normal(size=(60, 4))
+    yp = np.argmax(Xp[:, :3], axis=1)
+    lr = LogisticRegression().fit(Xp, yp)
+    svc = LinearSVC().fit(Xp, (yp == 0).astype(int))
+    ls = LSSVMClassifier().fit(Xp, yp)
+    W = prior_matrix([lr, svc, ls], 4)
+    assert W.shape == (3 + 1 + 3, 4)
+    m = MultiModelTransferLSSVM(priors=[lr, svc, ls]).fit(Xp[:8], yp[:8])
+    assert m.lambdas_.shape == (3, 7)
+    with pytest.raises(TypeError, match="has no coef_"):
+        MultiModelTransferLSSVM(priors=[LogisticRegression()]).fit(Xp, yp)
+    with pytest.raises(ValueError, match="priors have 3 features but X has 4"):
+        MultiModelTransferLSSVM(priors=np.ones((2, 3))).fit(Xp, yp)
+    with pytest.raises(ValueError, match="NaN or inf"):
+        MultiModelTransferLSSVM(priors=np.full((2, 4), np.nan)).fit(Xp, yp)
+
+
+def test_bad_inputs_and_not_fitted():
+    X = np.random.default_rng(7).normal(size=(6, 2))
+    y = [0, 1, 0, 1, 0, 1]
+    with pytest.raises(NotFittedError):
+        LSSVMClassifier().predict(X)
+    with pytest.raises(NotFittedError):
+        MultiModelTransferLSSVM().decision_function(X)
+    with pytest.raises(ValueError, match="C must be a positive"):
+        LSSVMClassifier(C=0).fit(X, y)
+    with pytest.raises(ValueError, match="loss must be"):
+        MultiModelTransferLSSVM(loss="l1").fit(X, y)
+    with pytest.raises(ValueError, match="max_iter"):
+        MultiModelTransferLSSVM(max_iter=0).fit(X, y)
+    with pytest.raises(ValueError, match="at least 2 classes"):
+        LSSVMClassifier().fit(X, [1] * 6)
+    bad = X.copy()
+    bad[0, 0] = np.nan
+    with pytest.raises(ValueError, match="NaN"):
+        LSSVMClassifier().fit(bad, y)
+    with pytest.raises(ValueError, match="at least 2 samples"):
+        loo_predictions(X[:1], [1.0])
+    with pytest.raises(ValueError, match="continuous|Unknown label type"):
+        LSSVMClassifier().fit(X, np.linspace(0, 1, 6))
+
+
+@pytest.mark.parametrize("est", [LSSVMClassifier(), MultiModelTransferLSSVM()], ids=lambda e: type(e).__name__)
+def test_check_estimator(est):
+    check_estimator(est)
