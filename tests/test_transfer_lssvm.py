@@ -97,24 +97,28 @@ def test_zero_lambda_is_plain_lssvm():
 
 def test_prior_identical_to_target_gets_largest_weight_and_norm_bound():
     rng = np.random.default_rng(4)
-    d = 8
+    d = 10
     w_true = rng.normal(size=d)
-    priors = np.vstack([rng.normal(size=(4, d)), w_true, rng.normal(size=(1, d))])  # index 4 is the task
+    w_true /= np.linalg.norm(w_true)
+    others = rng.normal(size=(5, d))
+    others -= np.outer(others @ w_true, w_true) / (w_true @ w_true)   # unrelated tasks: orthogonal
+    others /= np.linalg.norm(others, axis=1, keepdims=True)
+    priors = np.vstack([others[:4], w_true, others[4:]])                  # index 4 is the task
     gains = []
     for seed in range(5):
         g = np.random.default_rng(seed)
-        X = g.normal(size=(6, d))
+        X = g.normal(size=(40, d))
         y = (X @ w_true > 0).astype(int)
         if len(set(y)) < 2:
             continue
-        for loss in ("hinge", "squared_hinge"):
-            m = MultiModelTransferLSSVM(priors=priors, C=1.0, loss=loss).fit(X, y)
+        for loss in ("hinge", "squared_hinge", "squared"):
+            m = MultiModelTransferLSSVM(priors=priors, C=0.02, loss=loss).fit(X, y)
             lam = m.lambdas_[0]
             assert np.linalg.norm(lam) <= 1 + 1e-12
             assert int(np.argmax(lam)) == 4, (seed, loss, lam)
             Xt = g.normal(size=(400, d))
             yt = (Xt @ w_true > 0).astype(int)
-            gains.append(m.score(Xt, yt) - LSSVMClassifier(C=1.0).fit(X, y).score(Xt, yt))
+            gains.append(m.score(Xt, yt) - LSSVMClassifier(C=0.02).fit(X, y).score(Xt, yt))
     assert np.mean(gains) > 0.05
 
 
@@ -158,7 +162,7 @@ def test_bad_inputs_and_not_fitted():
         MultiModelTransferLSSVM().decision_function(X)
     with pytest.raises(ValueError, match="C must be a positive"):
         LSSVMClassifier(C=0).fit(X, y)
-    with pytest.raises(ValueError, match="loss must be"):
+    with pytest.raises(ValueError, match="loss must be 'hinge', 'squared_hinge' or 'squared'"):
         MultiModelTransferLSSVM(loss="l1").fit(X, y)
     with pytest.raises(ValueError, match="max_iter"):
         MultiModelTransferLSSVM(max_iter=0).fit(X, y)

@@ -31,7 +31,7 @@ residual is ``α_i / (G⁻¹)_ii``, so
 
 — linear in λ, computed from one inverse for any λ. The weights minimise the LOO loss
 ``Σ_i ζ_i ℓ(ỹ_i, y_i)`` subject to ``‖λ‖₂ ≤ 1`` (kaboli-btl §V), with the hinge
-``ℓ = max(0, 1 − y ỹ)`` (Tommasi et al.) or its square, and ``ζ_i`` balancing positives and
+``ℓ = max(0, 1 − y ỹ)`` (Tommasi et al.), its square, or the squared LOO error, and ``ζ_i`` balancing positives and
 negatives (``ζ = T / (2 T_±)``, Tommasi et al.) — solved by projected (sub)gradient descent onto the
 unit ball. With several new classes, each one-vs-rest model gets its own λ (``lambdas_`` has one
 row per class). ``λ = 0`` is the plain LS-SVM.
@@ -223,10 +223,14 @@ def _fit_lambdas(M0, Mj, Y2, zeta, loss, max_iter, tol):
             act = margin > 0
             val = np.sum(zeta * np.where(act, margin, 0.0), axis=0)
             g = -(Mj.T @ (zeta * act * Y2)).T                  # (n_out, k)
-        else:
+        elif loss == "squared_hinge":
             mpos = np.maximum(margin, 0.0)
             val = np.sum(zeta * mpos * mpos, axis=0)
             g = -(Mj.T @ (2.0 * zeta * mpos * Y2)).T
+        else:  # squared LOO error (PRESS)
+            r = Y2 - yt
+            val = np.sum(zeta * r * r, axis=0)
+            g = -(Mj.T @ (2.0 * zeta * r)).T
         return val, g
 
     val, g = loss_grad(lam)
@@ -245,7 +249,7 @@ def _fit_lambdas(M0, Mj, Y2, zeta, loss, max_iter, tol):
             best[better], best_val[better] = lam[better], val[better]
             if np.all(np.linalg.norm(g, axis=1) < tol):
                 break
-    else:  # projected accelerated gradient (FISTA) with the Lipschitz step
+    else:  # smooth losses: projected accelerated gradient (FISTA) with the Lipschitz step
         step = 1.0 / max(2.0 * scale, 1e-12)
         z, t = lam.copy(), 1.0
         for it in range(1, max_iter + 1):
@@ -334,12 +338,14 @@ class MultiModelTransferLSSVM(_LinearLSSVMBase):
         plain :class:`LSSVMClassifier`.
     C : float, default 1.0
         Weight of the squared training errors (Eq. 6).
-    loss : {"hinge", "squared_hinge"}, default "hinge"
-        LOO loss ``ℓ`` minimised over λ.
+    loss : {"hinge", "squared_hinge", "squared"}, default "hinge"
+        LOO loss ``ℓ`` minimised over λ: Tommasi et al.'s hinge ``max(0, 1 − y ỹ)``, its square,
+        or the squared LOO error ``(y − ỹ)²`` (PRESS). The hinge is flat once every LOO margin
+        exceeds 1, so several λ can tie; the squared error keeps preferring the closest prior.
     max_iter : int, default 300
         Projected (sub)gradient iterations.
     tol : float, default 1e-6
-        Stop when the (sub)gradient norm (hinge) or the step (squared hinge) falls below it.
+        Stop when the subgradient norm (hinge) or the step (smooth losses) falls below it.
 
     Attributes
     ----------
@@ -370,8 +376,8 @@ class MultiModelTransferLSSVM(_LinearLSSVMBase):
         With one sample in all, the LOO weights cannot be estimated: λ = 0 (plain LS-SVM).
         """
         C = _check_C(self.C)
-        if self.loss not in ("hinge", "squared_hinge"):
-            raise ValueError(f"loss must be 'hinge' or 'squared_hinge'; received {self.loss!r}")
+        if self.loss not in ("hinge", "squared_hinge", "squared"):
+            raise ValueError(f"loss must be 'hinge', 'squared_hinge' or 'squared'; received {self.loss!r}")
         if isinstance(self.max_iter, bool) or not isinstance(self.max_iter, numbers.Integral) \
                 or self.max_iter < 1:
             raise ValueError(f"max_iter must be a positive int; received {self.max_iter!r}")
