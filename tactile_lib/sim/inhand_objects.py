@@ -250,8 +250,8 @@ def texture_profile(texture: SurfaceTexture, length: float, dx: float, rng=None)
     """One realisation of the surface height along a path of ``length`` m, sampled every ``dx`` m.
 
     The random part is white noise smoothed by a Gaussian kernel of standard deviation
-    ``correlation_length / √2`` (so the profile's autocorrelation is Gaussian with that
-    correlation length), scaled to ``rms_roughness``. Bumps are Gaussians of height
+    ``correlation_length / √2`` (so the profile's autocorrelation is
+    ``exp(-τ² / (2 correlation_length²))``), scaled to ``rms_roughness``. Bumps are Gaussians of height
     ``bump_height`` and σ ``bump_width`` at spacings ``bump_pitch · (1 + pitch_jitter · u)``,
     ``u ~ U(-1, 1)``, starting at a random phase.
 

@@ -205,7 +205,7 @@ def _balance(Y2: np.ndarray) -> np.ndarray:
     return z
 
 
-def _fit_lambdas(M0, Mj, Y2, zeta, loss, max_iter, tol):
+def _fit_lambdas(M0, Mj, Y2, zeta, loss, max_iter, tol, patience=30):
     """Minimise Σ ζ ℓ(ỹ(λ), y) over ‖λ_c‖ ≤ 1 per output c.
 
     The LOO predictions are ``ỹ[:, c] = M0[:, c] + Mj @ λ_c`` with ``M0`` (T, n_out) the
@@ -216,21 +216,24 @@ def _fit_lambdas(M0, Mj, Y2, zeta, loss, max_iter, tol):
     k = Mj.shape[1]
     lam = np.zeros((n_out, k))
 
+    ZY = zeta * Y2
+    MjT = np.ascontiguousarray(Mj.T)
+
     def loss_grad(lam):
         yt = M0 + Mj @ lam.T                                   # (T, n_out)
         margin = 1.0 - Y2 * yt
         if loss == "hinge":
             act = margin > 0
-            val = np.sum(zeta * np.where(act, margin, 0.0), axis=0)
-            g = -(Mj.T @ (zeta * act * Y2)).T                  # (n_out, k)
+            val = np.sum(zeta * margin * act, axis=0)
+            g = -(MjT @ (ZY * act)).T                          # (n_out, k)
         elif loss == "squared_hinge":
             mpos = np.maximum(margin, 0.0)
             val = np.sum(zeta * mpos * mpos, axis=0)
-            g = -(Mj.T @ (2.0 * zeta * mpos * Y2)).T
+            g = -(MjT @ (2.0 * ZY * mpos)).T
         else:  # squared LOO error (PRESS)
             r = Y2 - yt
             val = np.sum(zeta * r * r, axis=0)
-            g = -(Mj.T @ (2.0 * zeta * r)).T
+            g = -(MjT @ (2.0 * zeta * r)).T
         return val, g
 
     val, g = loss_grad(lam)
@@ -241,13 +244,21 @@ def _fit_lambdas(M0, Mj, Y2, zeta, loss, max_iter, tol):
     scale = np.linalg.norm(Mj, 2) ** 2 * max(float(np.max(zeta)), 1.0)
     if loss == "hinge":
         step0 = 1.0 / max(np.sqrt(scale), 1e-12)
+        stale = 0
         for it in range(1, max_iter + 1):
             n_iter = it
-            lam = project_to_ball(lam - (step0 / np.sqrt(it)) * g)
+            lam = lam - (step0 / np.sqrt(it)) * g
+            norm = np.sqrt(np.einsum("ij,ij->i", lam, lam))[:, None]
+            lam = lam / np.maximum(norm, 1.0)
             val, g = loss_grad(lam)
-            better = val < best_val - 1e-15
-            best[better], best_val[better] = lam[better], val[better]
-            if np.all(np.linalg.norm(g, axis=1) < tol):
+            better = val < best_val - 1e-12
+            if better.any():
+                best[better], best_val[better] = lam[better], val[better]
+                stale = 0
+            else:
+                stale += 1
+            if stale >= patience or not np.any(best_val > 0) \
+                    or np.all(np.abs(g).max(axis=1) < tol):
                 break
     else:  # smooth losses: projected accelerated gradient (FISTA) with the Lipschitz step
         step = 1.0 / max(2.0 * scale, 1e-12)
@@ -343,7 +354,8 @@ class MultiModelTransferLSSVM(_LinearLSSVMBase):
         or the squared LOO error ``(y − ỹ)²`` (PRESS). The hinge is flat once every LOO margin
         exceeds 1, so several λ can tie; the squared error keeps preferring the closest prior.
     max_iter : int, default 300
-        Projected (sub)gradient iterations.
+        Projected (sub)gradient iterations at most (the hinge stops early after 30 iterations
+        without improvement, or at zero loss).
     tol : float, default 1e-6
         Stop when the subgradient norm (hinge) or the step (smooth losses) falls below it.
 

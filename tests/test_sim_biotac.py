@@ -1,0 +1,125 @@
+"""BioTac-like fingertip: device layout, determinism, physics that follows the materials, objects."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tactile_lib.sim.biotac import (ELECTRODE_POSITIONS, BioTacConfig, SlideConfig, _stick_slip,
+                                    simulate_slide, slide_trajectory)
+from tactile_lib.sim.inhand_objects import (INHAND_OBJECTS, NEW_OBJECTS, OBJECT_NAMES, PRIOR_OBJECTS,
+                                            SurfaceMaterial, SurfaceTexture, object_by_name,
+                                            texture_profile)
+
+
+@pytest.fixture(scope="module")
+def slides():
+    return {n: simulate_slide(n, rng=3) for n in ("red_ball", "rough_ball", "memory_sponge")}
+
+
+def test_device_layout(slides):
+    s = slides["red_ball"]
+    assert s.pac.shape == (100, 22) and s.electrodes.shape == (100, 19)
+    assert s.pdc.shape == s.tac.shape == s.tdc.shape == (100,)
+    assert s.pac_rate == 2200.0 and s.frame_rate == 100.0
+    assert s.pac_stream.shape == (2200,) and s.pac_times[-1] == pytest.approx(2199 / 2200)
+    for a in (s.pac, s.pdc, s.tac, s.tdc, s.electrodes, s.finger_positions):
+        assert np.all(np.isfinite(a))
+    assert ELECTRODE_POSITIONS.shape == (19, 3) and not ELECTRODE_POSITIONS.flags.writeable
+
+
+def test_same_seed_same_numbers():
+    a = simulate_slide("orange", rng=11)
+    b = simulate_slide("orange", rng=11)
+    c = simulate_slide("orange", rng=12)
+    np.testing.assert_array_equal(a.pac, b.pac)
+    np.testing.assert_array_equal(a.electrodes, b.electrodes)
+    assert not np.array_equal(a.pac, c.pac)
+
+
+def test_press_and_stroke_follow_the_config(slides):
+    s = slides["red_ball"]
+    f = s.params["normal_force"]
+    assert 0.6 <= f <= 1.4
+    assert np.median(s.normal_force[30:]) == pytest.approx(f, rel=0.1)     # force-controlled press
+    x = s.finger_positions[:, 0]
+    assert x[-1] - x[0] == pytest.approx(0.01, abs=5e-4)                   # the 1 cm stroke
+    assert s.pdc[50] > s.pdc[0]                                            # P_DC grows with the press
+
+
+def test_compliance_sets_indentation_and_electrode_response(slides):
+    """A soft memory sponge is indented far more than an inflated ball (k = 80 vs 2200 N/m)."""
+    soft, hard = slides["memory_sponge"], slides["red_ball"]
+    assert soft.params["indentation"] > 4 * hard.params["indentation"]
+    k_c = soft.params["contact_stiffness"]
+    assert soft.params["indentation"] == pytest.approx(soft.params["normal_force"] / k_c, rel=0.2)
+    # pad electrodes (17-19) see the press; the sponge conforms, so the vibration is weaker
+    rest = soft.electrodes[0]
+    assert np.all(soft.electrodes[60, 16:] > rest[16:])
+    slide = slice(30, 80)
+    assert soft.pac[slide].std() < hard.pac[slide].std()
+
+
+def test_nubs_make_stronger_vibration_than_smooth(slides):
+    assert slides["rough_ball"].pac[30:80].std() > 1.5 * slides["red_ball"].pac[30:80].std()
+
+
+def test_stick_slip_known_behaviour():
+    """A core dragged at constant speed: the skin sticks until k_t·u = μs F, then slips; the
+    tangential force never exceeds μs F (+ damping) and stays above 0 once loaded."""
+    fs = 8800.0
+    t = np.arange(int(0.3 * fs)) / fs
+    v = 0.02
+    xb = v * t
+    fn = np.ones_like(t)
+    slope = np.zeros(10)
+    xc, ft, slip = _stick_slip(xb, np.full_like(t, v), fn, 800.0, 5e-4, 0.3, 1.0, 0.7, 1 / fs, slope, 1e-3, 0.0)
+    first = np.argmax(slip)
+    assert xb[first] - xc[first] == pytest.approx(1.0 / 800.0, rel=0.02)   # u = μs F / k_t
+    assert ft.max() <= 1.0 + 0.05 and slip.any() and not slip.all()
+    assert np.all(np.diff(xc) >= -1e-12)                                  # the skin never runs back
+
+
+def test_slide_trajectory_and_configs():
+    cfg = SlideConfig()
+    x = slide_trajectory(np.array([0.0, cfg.press_time, cfg.press_time + 0.5, 2.0]), 0.5, cfg)
+    assert x == pytest.approx([0.0, 0.0, 0.01, 0.01])
+    with pytest.raises(ValueError, match="press_time"):
+        SlideConfig(press_time=2.0)
+    with pytest.raises(ValueError, match="normal_force"):
+        SlideConfig(normal_force=(0.0, 1.0))
+    with pytest.raises(ValueError, match="tip_radius"):
+        BioTacConfig(tip_radius=-1.0)
+    with pytest.raises(ValueError, match="pac_band"):
+        BioTacConfig(pac_band=(10.0, 2000.0))
+    assert BioTacConfig().pac_rate == 2200.0
+
+
+def test_objects_catalogue():
+    assert len(INHAND_OBJECTS) == 10 == len(set(OBJECT_NAMES))
+    assert OBJECT_NAMES[0] == "red_ball" and OBJECT_NAMES[-1] == "memory_sponge"
+    assert set(NEW_OBJECTS) | set(PRIOR_OBJECTS) == set(OBJECT_NAMES) and len(PRIOR_OBJECTS) == 6
+    for o in INHAND_OBJECTS:
+        assert o.made_of and o.material.static_friction >= o.material.kinetic_friction
+    with pytest.raises(ValueError, match="unknown in-hand object 'x'; valid names: red_ball"):
+        object_by_name("x")
+    with pytest.raises(ValueError, match="static_friction"):
+        SurfaceMaterial(1.0, 0.0, 0.5, 0.8, 0.1, 100, 1000)
+    with pytest.raises(ValueError, match="rms_roughness"):
+        SurfaceTexture(-1.0, 1e-3)
+    with pytest.raises(TypeError, match="obj must be"):
+        simulate_slide(3)
+
+
+def test_texture_profile_statistics():
+    tex = SurfaceTexture(50e-6, 0.3e-3)
+    h = texture_profile(tex, 0.05, 1e-5, rng=0)
+    assert h.std() == pytest.approx(50e-6, rel=0.02)
+    # Gaussian autocorrelation exp(-τ²/(2 λc²)): ≈ exp(-1/2) at one correlation length
+    lag = 30
+    r = np.corrcoef(h[:-lag], h[lag:])[0, 1]
+    assert r == pytest.approx(np.exp(-0.5), abs=0.08)
+    bumps = texture_profile(SurfaceTexture(0.0, 1e-3, 4e-3, 1e-3, 0.5e-3, 0.0), 0.04, 1e-5, rng=0)
+    spec = np.abs(np.fft.rfft(bumps - bumps.mean()))
+    freq = np.fft.rfftfreq(bumps.size, 1e-5)
+    assert freq[np.argmax(spec)] == pytest.approx(250.0, rel=0.05)        # 1 / 4 mm
