@@ -55,7 +55,6 @@ from .hjorth import (
     _var,
     as_signal_array,
 )
-from scipy.stats import rankdata
 
 __all__ = [
     "BIOTAC_N_ELECTRODES",
@@ -118,6 +117,25 @@ def _align_indices(n_pac: int, n_e: int, pac_rate: float, electrode_rate: float)
     return n_keep, i0, i0 + 1, w
 
 
+def _average_ranks(a: np.ndarray) -> np.ndarray:
+    """Ranks 1..n along the last axis, ties sharing their average rank (as ``scipy.stats.rankdata``)."""
+    n = a.shape[-1]
+    idx = np.argsort(a, axis=-1)
+    srt = np.take_along_axis(a, idx, axis=-1)
+    new = np.empty(a.shape, dtype=bool)
+    new[..., 0] = True
+    np.not_equal(srt[..., 1:], srt[..., :-1], out=new[..., 1:])
+    pos = np.broadcast_to(np.arange(n, dtype=np.float64), a.shape)
+    start = np.maximum.accumulate(np.where(new, pos, 0.0), axis=-1)
+    last = np.empty(a.shape, dtype=bool)                  # last element of each tie group
+    last[..., -1] = True
+    last[..., :-1] = new[..., 1:]
+    end = np.flip(np.minimum.accumulate(np.flip(np.where(last, pos, n), axis=-1), axis=-1), axis=-1)
+    ranks = np.empty(a.shape)
+    np.put_along_axis(ranks, idx, 0.5 * (start + end) + 1.0, axis=-1)
+    return ranks
+
+
 def _descriptor_core(pac, elec, include_activity, per_second, pac_rate, electrode_rate):
     """pac (B, n_pac), elec (B, n_e, K) -> (B, n_features)."""
     n_pac, n_e = pac.shape[1], elec.shape[1]
@@ -143,8 +161,8 @@ def _descriptor_core(pac, elec, include_activity, per_second, pac_rate, electrod
     se = _scale(e_i, 2)
     pcorr = _pearson(p_b, e_i, 2, sp, se)
     flat = _is_flat(_var(p_b, 2), sp) | _is_flat(_var(e_i, 2), se)
-    r_p = np.broadcast_to(rankdata(p, axis=2), e_i.shape)
-    r_e = rankdata(e_i, axis=2)
+    r_p = np.broadcast_to(_average_ranks(p), e_i.shape)
+    r_e = _average_ranks(e_i)
     scorr = np.where(flat, 0.0, _pearson(r_p, r_e, 2, _scale(r_p, 2), _scale(r_e, 2)))
 
     parts = []
