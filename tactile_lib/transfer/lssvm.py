@@ -205,7 +205,7 @@ def _balance(Y2: np.ndarray) -> np.ndarray:
     return z
 
 
-def _fit_lambdas(M0, Mj, Y2, zeta, loss, max_iter, tol, patience=30):
+def _fit_lambdas(M0, Mj, Y2, zeta, loss, max_iter, tol, patience=20):
     """Minimise Σ ζ ℓ(ỹ(λ), y) over ‖λ_c‖ ≤ 1 per output c.
 
     The LOO predictions are ``ỹ[:, c] = M0[:, c] + Mj @ λ_c`` with ``M0`` (T, n_out) the
@@ -251,10 +251,11 @@ def _fit_lambdas(M0, Mj, Y2, zeta, loss, max_iter, tol, patience=30):
             norm = np.sqrt(np.einsum("ij,ij->i", lam, lam))[:, None]
             lam = lam / np.maximum(norm, 1.0)
             val, g = loss_grad(lam)
-            better = val < best_val - 1e-12
+            better = val < best_val
             if better.any():
+                # progress counts only when some output improves by more than 1e-4 of its loss
+                stale = 0 if np.any(val < best_val * (1.0 - 1e-4) - 1e-12) else stale + 1
                 best[better], best_val[better] = lam[better], val[better]
-                stale = 0
             else:
                 stale += 1
             if stale >= patience or not np.any(best_val > 0) \
@@ -354,8 +355,8 @@ class MultiModelTransferLSSVM(_LinearLSSVMBase):
         or the squared LOO error ``(y − ỹ)²`` (PRESS). The hinge is flat once every LOO margin
         exceeds 1, so several λ can tie; the squared error keeps preferring the closest prior.
     max_iter : int, default 300
-        Projected (sub)gradient iterations at most (the hinge stops early after 30 iterations
-        without improvement, or at zero loss).
+        Projected (sub)gradient iterations at most (the hinge stops early after 20 iterations
+        without a relative improvement of 1e-4, or at zero loss).
     tol : float, default 1e-6
         Stop when the subgradient norm (hinge) or the step (smooth losses) falls below it.
 
