@@ -46,7 +46,8 @@ def test_figures_have_labels_with_units():
         vb.plot_confusion(np.ones((2, 3)), ["a", "b"])
 
 
-def test_rerun_recording_of_a_slide_and_the_transfer(tmp_path):
+def test_rerun_recording_of_a_slide_and_the_transfer(tmp_path, monkeypatch):
+    monkeypatch.setenv("TACTILE_RERUN", "on")
     pac, e, pdc, pos = fake_slide()
     rec = start_recording("06_inhand_texture_transfer", folder=tmp_path, blueprint=btl_rec.blueprint())
     btl_rec.log_slide(rec, pac, e, pdc, 100.0, pos, object_shape="sphere", object_radius=0.035,
