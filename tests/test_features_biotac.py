@@ -238,7 +238,7 @@ def test_average_ranks_equal_scipy_with_ties():
     rng = np.random.default_rng(10)
     for a in (rng.normal(size=(3, 4, 50)), rng.integers(0, 5, size=(2, 3, 40)).astype(float),
               np.ones((1, 1, 7)), rng.integers(0, 3, size=(1, 200)).astype(float)):
-        np.testing.assert_array_equal(_average_ranks(a), rankdata(a, axis=-1))
+        np.testing.assert_array_equal(_average_ranks(a)[0], rankdata(a, axis=-1))
     counts = np.repeat(rng.integers(2000, 2010, size=(25, 19)), 4, axis=0).astype(float)  # integer counts
     pac = rng.normal(size=(100, 22))
     d = biotac_descriptor(pac, counts, pac_rate=BIOTAC_PAC_RATE, electrode_rate=BIOTAC_ELECTRODE_RATE)

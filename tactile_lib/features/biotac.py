@@ -117,8 +117,9 @@ def _align_indices(n_pac: int, n_e: int, pac_rate: float, electrode_rate: float)
     return n_keep, i0, i0 + 1, w
 
 
-def _average_ranks(a: np.ndarray) -> np.ndarray:
-    """Ranks 1..n along the last axis, ties sharing their average rank (as ``scipy.stats.rankdata``)."""
+def _average_ranks(a: np.ndarray) -> tuple[np.ndarray, bool]:
+    """Ranks 1..n along the last axis, ties sharing their average rank (as ``scipy.stats.rankdata``),
+    and whether there were no ties at all."""
     n = a.shape[-1]
     idx = np.argsort(a, axis=-1)
     srt = np.take_along_axis(a, idx, axis=-1)
@@ -126,14 +127,19 @@ def _average_ranks(a: np.ndarray) -> np.ndarray:
     new[..., 0] = True
     np.not_equal(srt[..., 1:], srt[..., :-1], out=new[..., 1:])
     pos = np.broadcast_to(np.arange(n, dtype=np.float64), a.shape)
-    start = np.maximum.accumulate(np.where(new, pos, 0.0), axis=-1)
-    last = np.empty(a.shape, dtype=bool)                  # last element of each tie group
-    last[..., -1] = True
-    last[..., :-1] = new[..., 1:]
-    end = np.flip(np.minimum.accumulate(np.flip(np.where(last, pos, n), axis=-1), axis=-1), axis=-1)
+    no_ties = bool(new.all())
+    if no_ties:
+        vals = pos + 1.0
+    else:
+        start = np.maximum.accumulate(np.where(new, pos, 0.0), axis=-1)
+        last = np.empty(a.shape, dtype=bool)              # last element of each tie group
+        last[..., -1] = True
+        last[..., :-1] = new[..., 1:]
+        end = np.flip(np.minimum.accumulate(np.flip(np.where(last, pos, n), axis=-1), axis=-1), axis=-1)
+        vals = 0.5 * (start + end) + 1.0
     ranks = np.empty(a.shape)
-    np.put_along_axis(ranks, idx, 0.5 * (start + end) + 1.0, axis=-1)
-    return ranks
+    np.put_along_axis(ranks, idx, vals, axis=-1)
+    return ranks, no_ties
 
 
 def _descriptor_core(pac, elec, include_activity, per_second, pac_rate, electrode_rate):
@@ -161,9 +167,15 @@ def _descriptor_core(pac, elec, include_activity, per_second, pac_rate, electrod
     se = _scale(e_i, 2)
     pcorr = _pearson(p_b, e_i, 2, sp, se)
     flat = _is_flat(_var(p_b, 2), sp) | _is_flat(_var(e_i, 2), se)
-    r_p = np.broadcast_to(_average_ranks(p), e_i.shape)
-    r_e = _average_ranks(e_i)
-    scorr = np.where(flat, 0.0, _pearson(r_p, r_e, 2, _scale(r_p, 2), _scale(r_e, 2)))
+    r_p, free_p = _average_ranks(p)
+    r_e, free_e = _average_ranks(e_i)
+    if free_p and free_e:       # no ties: Eq. 5 as printed, 1 - 6 Σ R_i² / (N (N² - 1))
+        d = r_e - r_p
+        rho = 1.0 - 6.0 * np.einsum("bkn,bkn->bk", d, d) / (n_keep * (n_keep * n_keep - 1.0))
+        scorr = np.where(flat, 0.0, np.clip(rho, -1.0, 1.0))
+    else:
+        r_p = np.broadcast_to(r_p, e_i.shape)
+        scorr = np.where(flat, 0.0, _pearson(r_p, r_e, 2, _scale(r_p, 2), _scale(r_e, 2)))
 
     parts = []
     if include_activity:
