@@ -1,0 +1,306 @@
+"""Next best touch (murali-xavtnet §II-D): ray traversal, log-odds grid, expected information gain, planners."""
+
+import numpy as np
+import pytest
+
+from tactile_lib.visuotactile.nbt import (FACE_NAMES, BoxGrid, NextBestTouchPlanner, OccupancyConfig,
+                                          RandomTouchPlanner, TaxelLayout, TouchCandidates, TouchOccupancyGrid,
+                                          UniformTouchPlanner, cell_entropy, expected_information_gain,
+                                          expected_information_gain_naive, logit, sample_touch_candidates,
+                                          select_next_best_touch, taxel_rays, traverse_rays, traverse_rays_naive,
+                                          uniform_touch_candidates)
+
+LO, HI = (0.0, -0.02, 0.01), (0.06, 0.03, 0.09)
+
+
+def _brute_force_cells(grid, o, d, L):
+    """Every cell whose box the segment o + t d, t in [0, L], crosses for a positive length (slab test per cell)."""
+    d = d / np.linalg.norm(d)
+    centres = grid.cell_centres().reshape(-1, 3)
+    half = grid.cell_size / 2
+    lo_c, hi_c = centres - half, centres + half
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ta, tb = (lo_c - o) / d, (hi_c - o) / d
+    par = d == 0
+    inside = (o >= lo_c) & (o <= hi_c)
+    tmin = np.where(par, np.where(inside, -np.inf, np.inf), np.minimum(ta, tb)).max(axis=1)
+    tmax = np.where(par, np.where(inside, np.inf, -np.inf), np.maximum(ta, tb)).min(axis=1)
+    t0, t1 = np.maximum(tmin, 0), np.minimum(tmax, L)
+    return set(np.flatnonzero(t1 - t0 > 1e-9).tolist())
+
+
+def _sampled_cells(grid, o, d, L, n=20000):
+    d = d / np.linalg.norm(d)
+    t = (np.arange(n) + 0.5) / n * L
+    c = grid.cells_of_points(o + t[:, None] * d)
+    return set(c[c >= 0].tolist())
+
+
+# ------------------------------------------------------------------------------------------ traversal
+def test_traversal_visits_exactly_the_cells_of_a_brute_force_test_on_random_rays():
+    grid = BoxGrid(LO, HI, (7, 5, 9))
+    rng = np.random.default_rng(3)
+    o = rng.uniform(np.array(LO) - 0.01, np.array(HI) + 0.01, size=(300, 3))
+    d = rng.normal(size=(300, 3))
+    d[np.arange(40), rng.integers(3, size=40)] = 0.0           # some rays parallel to grid planes
+    L = rng.uniform(0.005, 0.2, 300)
+    rc = traverse_rays(grid, o, d, L)
+    n_nonempty = 0
+    for r in range(300):
+        got = rc.cells_of(r)
+        assert len(set(got.tolist())) == len(got)     # each cell once
+        assert set(got.tolist()) == _brute_force_cells(grid, o[r], d[r], L[r])
+        # a dense sampler finds the same cells (up to cells crossed for less than its spacing)
+        sampled = _sampled_cells(grid, o[r], d[r], L[r])
+        assert sampled <= set(got.tolist())
+        short = rc.t_exit[r, : len(got)] - rc.t_enter[r, : len(got)] < 2 * L[r] / 20000
+        assert set(got[~short].tolist()) <= sampled
+        # in order along the ray, contiguous, within [0, L]
+        tin, tout = rc.t_enter[r, : len(got)], rc.t_exit[r, : len(got)]
+        assert np.all(np.diff(tin) > 0) and np.allclose(tin[1:], tout[:-1])
+        assert np.all(tin >= 0) and np.all(tout <= L[r] + 1e-12)
+        n_nonempty += len(got) > 0
+    assert n_nonempty > 150
+
+
+def test_vectorised_traversal_equals_the_per_ray_loop():
+    grid = BoxGrid(LO, HI, (16, 12, 20))
+    rng = np.random.default_rng(4)
+    o = rng.uniform(np.array(LO) - 0.03, np.array(HI) + 0.03, size=(200, 3))
+    d = rng.normal(size=(200, 3))
+    L = rng.uniform(0.01, 0.2, 200)
+    rc = traverse_rays(grid, o, d, L)
+    for r in range(200):
+        ref = traverse_rays_naive(grid, o[r], d[r], L[r])
+        assert rc.cells_of(r).tolist() == [c for c, _, _ in ref]
+        assert np.allclose(rc.t_enter[r, : len(ref)], [t for _, t, _ in ref])
+
+
+def test_axis_aligned_ray_visits_a_column_of_cells():
+    grid = BoxGrid((0, 0, 0), (0.04, 0.04, 0.04), (4, 4, 4))
+    rc = traverse_rays(grid, [[0.015, 0.025, 0.06]], [0, 0, -1], 0.045)   # enters at z = 0.04, leaves at 0.015
+    ijk = np.array(np.unravel_index(rc.cells_of(0), grid.shape)).T
+    assert ijk.tolist() == [[1, 2, 3], [1, 2, 2], [1, 2, 1]]
+    assert np.allclose(rc.t_enter[0, :3], [0.02, 0.03, 0.04])
+    assert traverse_rays(grid, [[0.5, 0.5, 0.5]], [1, 0, 0], 1.0).cells_of(0).size == 0     # misses the box
+
+
+def test_traversal_rejects_bad_rays():
+    grid = BoxGrid(LO, HI, (4, 4, 4))
+    with pytest.raises(ValueError, match="non-zero"):
+        traverse_rays(grid, [[0, 0, 0]], [0, 0, 0], 0.1)
+    with pytest.raises(ValueError, match="positive length"):
+        traverse_rays(grid, [[0, 0, 0]], [0, 0, 1], 0.0)
+    with pytest.raises(ValueError, match="origins must be finite"):
+        traverse_rays(grid, [[np.nan, 0, 0]], [0, 0, 1], 0.1)
+    with pytest.raises(ValueError, match="shape"):
+        traverse_rays(grid, [0, 0, 0], [0, 0, 1], 0.1)
+    with pytest.raises(TypeError):
+        traverse_rays("grid", [[0, 0, 0]], [0, 0, 1], 0.1)
+
+
+@pytest.mark.parametrize("lo,hi", [((0, 0, 0), (0.1, 0.1, 0.0)), ((0, 0, 0), (-0.1, 0.1, 0.1)),
+                                   ((0, 0, np.nan), (0.1, 0.1, 0.1))])
+def test_degenerate_box_is_rejected(lo, hi):
+    with pytest.raises(ValueError, match="degenerate|finite"):
+        BoxGrid(lo, hi, (4, 4, 4))
+    with pytest.raises(ValueError, match="degenerate|finite"):
+        BoxGrid.from_resolution(lo, hi, 0.01)
+    with pytest.raises(ValueError, match="degenerate|finite"):
+        sample_touch_candidates(lo, hi, 10, rng=0)
+
+
+def test_grid_from_resolution_and_bad_shapes():
+    g = BoxGrid.from_resolution(LO, HI, 0.005)
+    assert g.shape == (12, 10, 16) and np.allclose(g.cell_size, 0.005)
+    with pytest.raises(ValueError, match="shape"):
+        BoxGrid(LO, HI, (4, 0, 4))
+    with pytest.raises(ValueError, match="resolution"):
+        BoxGrid.from_resolution(LO, HI, -1.0)
+
+
+# ------------------------------------------------------------------------------------------ log-odds grid
+def test_log_odds_after_two_hits_and_a_miss_by_hand():
+    og = TouchOccupancyGrid(BoxGrid(LO, HI, (2, 2, 2)))
+    cfg = og.config
+    assert cfg.p_hit == 0.7 and cfg.p_miss == 0.4                    # Eq. 10, the paper's values
+    assert np.isclose(cfg.l_hit, np.log(0.7 / 0.3)) and np.isclose(cfg.l_miss, np.log(0.4 / 0.6))
+    og.update_cells([0], [])
+    og.update_cells([0], [1])
+    og.update_cells([], [0, 1])
+    expect0 = 2 * np.log(7 / 3) + np.log(4 / 6)                        # 1.2891
+    assert np.isclose(og.log_odds.ravel()[0], expect0)
+    assert np.isclose(og.probabilities.ravel()[0], 1 / (1 + np.exp(-expect0)))
+    assert np.isclose(og.log_odds.ravel()[1], 2 * np.log(4 / 6))
+    assert np.all(og.log_odds.ravel()[2:] == 0.0)
+    # a cell both hit and missed in one touch counts once, as a hit
+    og.update_cells([5, 5], [5])
+    assert np.isclose(og.log_odds.ravel()[5], np.log(7 / 3))
+
+
+def test_log_odds_clamp_at_octomap_bounds():
+    og = TouchOccupancyGrid(BoxGrid(LO, HI, (2, 2, 2)))
+    for _ in range(20):
+        og.update_cells([0], [1])
+    p = og.probabilities.ravel()
+    assert np.isclose(p[0], 0.971) and np.isclose(p[1], 0.1192)
+
+
+def test_grid_entropy_eq9():
+    og = TouchOccupancyGrid(BoxGrid(LO, HI, (3, 4, 5)))
+    assert og.entropy() == pytest.approx(60.0)                            # 1 bit per unknown cell
+    og.update_cells([0], [])
+    h = cell_entropy(0.7)
+    assert h == pytest.approx(-(0.7 * np.log2(0.7) + 0.3 * np.log2(0.3)))
+    assert og.entropy() == pytest.approx(59 + h)
+    assert cell_entropy(0.0) == 0.0 and cell_entropy(1.0) == 0.0
+
+
+def test_occupancy_config_validation():
+    with pytest.raises(ValueError, match="p_hit > 0.5 > p_miss"):
+        OccupancyConfig(p_hit=0.4)
+    with pytest.raises(ValueError, match="probability"):
+        OccupancyConfig(p_miss=1.5)
+    with pytest.raises(TypeError):
+        TouchOccupancyGrid(BoxGrid(LO, HI, (2, 2, 2)), config="x")
+
+
+def test_real_touch_marks_contact_cell_hit_and_swept_cells_miss():
+    grid = BoxGrid((0, 0, 0), (0.04, 0.04, 0.04), (4, 4, 4))
+    og = TouchOccupancyGrid(grid)
+    origins = np.array([[0.015, 0.015, 0.06], [0.025, 0.015, 0.06]])
+    # taxel 0 touches at z = 0.02 (distance 0.04); taxel 1 is not in contact, the sensor stopped there
+    hits, misses = og.touch_updates(origins, [0, 0, -1], [0.04, 0.04], np.array([True, False]))
+    ijk = lambda c: sorted(map(tuple, np.array(np.unravel_index(c, grid.shape)).T.tolist()))
+    assert ijk(hits) == [(1, 1, 1)]                       # contact on the wall z = 0.02: the cell below
+    assert ijk(misses) == [(1, 1, 2), (1, 1, 3), (2, 1, 2), (2, 1, 3)]
+    drop = og.integrate_touch(origins, [0, 0, -1], [0.04, 0.04], np.array([True, False]))
+    assert drop > 0 and og.n_touches == 1
+    with pytest.raises(ValueError, match="distances"):
+        og.touch_updates(origins, [0, 0, -1], [np.nan, 0.04], np.array([True, False]))
+    with pytest.raises(TypeError, match="boolean"):
+        og.touch_updates(origins, [0, 0, -1], [0.04, 0.04], np.array([1, 0]))
+
+
+# ------------------------------------------------------------------------------------------ candidates
+def test_candidates_never_on_the_bottom_face():
+    c = sample_touch_candidates(LO, HI, 5000, rng=0)
+    assert set(np.unique(c.faces).tolist()) == set(range(5))
+    assert np.all(c.normals[:, 2] >= 0)                  # no candidate approaches from below
+    assert np.all(c.directions[:, 2] <= 0)
+    on_face = np.isclose(c.centres, np.array(HI)) | np.isclose(c.centres, np.array(LO))
+    assert np.all(on_face.any(axis=1))
+    bottom = np.isclose(c.centres[:, 2], LO[2]) & (c.faces == 4)
+    assert not bottom.any()
+    # area-weighted: the top face (6 x 5 cm) gets about 30 / (2·6·8 + 2·5·8 + 30) of the samples
+    assert abs(np.mean(c.faces == 4) - 30 / 206) < 0.02
+    u = uniform_touch_candidates(LO, HI)
+    assert np.all(u.normals[:, 2] >= 0) and "-z" not in FACE_NAMES
+    for planner in (NextBestTouchPlanner(n_candidates=50), RandomTouchPlanner(n_candidates=50)):
+        og = TouchOccupancyGrid(BoxGrid.from_resolution(LO, HI, 0.01))
+        for s in range(5):
+            assert planner.plan(og, rng=s).direction[2] <= 0
+
+
+def test_uniform_sequence_tiles_the_faces_from_the_robot_side():
+    u = uniform_touch_candidates(LO, HI, tile=(0.04, 0.03), robot_base=(-1.0, 0.0, 0.0))
+    # side faces x: 5 cm wide -> 2 tiles along u, 8 cm high -> 3 along v; y faces 6 cm -> 2 x 3; top 6 x 5 -> 2 x 2
+    assert len(u) == 4 * 6 + 4
+    assert FACE_NAMES[u.faces[0]] == "-x"                 # the face nearest the base first
+    assert np.all(u.faces[:6] == u.faces[0])
+    assert np.isclose(u.centres[0, 2], LO[2] + 0.08 / 6)  # starting at the bottom edge row
+    pl = UniformTouchPlanner()
+    og = TouchOccupancyGrid(BoxGrid.from_resolution(LO, HI, 0.01))
+    assert np.allclose(pl.plan(og, touch_index=1).centre, u.centres[1])
+    assert np.allclose(pl.plan(og, touch_index=len(u)).centre, u.centres[0])     # wraps around
+
+
+def test_taxel_rays_lay_the_array_on_the_face():
+    c = sample_touch_candidates(LO, HI, 20, rng=2)
+    layout = TaxelLayout(rows=2, cols=3, pitch=0.005)
+    o, d = taxel_rays(c, layout, standoff=0.01)
+    assert o.shape == (20, 6, 3) and d.shape == (20, 3)
+    assert np.allclose(o.mean(axis=1), c.centres + 0.01 * c.normals)
+    assert np.allclose(np.einsum("nkj,nj->nk", o - c.centres[:, None], c.normals), 0.01)
+    assert layout.offsets().shape == (6, 2) and np.isclose(np.ptp(layout.offsets()[:, 0]), 0.01)
+
+
+def test_nan_pose_is_rejected():
+    c = sample_touch_candidates(LO, HI, 3, rng=0)
+    bad = TouchCandidates(c.centres.copy(), c.faces, c.normals, c.u, c.v)
+    bad.centres[1, 0] = np.nan
+    with pytest.raises(ValueError, match="NaN"):
+        taxel_rays(bad)
+    og = TouchOccupancyGrid(BoxGrid(LO, HI, (4, 4, 4)))
+    o, d = taxel_rays(c)
+    o[0, 0, 2] = np.nan
+    with pytest.raises(ValueError, match="NaN"):
+        expected_information_gain(og, o, d, 0.1)
+    with pytest.raises(ValueError, match="positive length"):
+        expected_information_gain(og, taxel_rays(c)[0], d, 0.0)
+    with pytest.raises(ValueError, match="NaN"):
+        select_next_best_touch([1.0, np.nan])
+
+
+# ------------------------------------------------------------------------------------------ information gain
+def _random_grid(seed, shape=(10, 8, 12)):
+    rng = np.random.default_rng(seed)
+    og = TouchOccupancyGrid(BoxGrid(LO, HI, shape))
+    og.log_odds = og.clamp(rng.choice([-3.0, -0.4, 0.0, 0.0, 0.85, 1.7, 4.0], size=shape))
+    return og
+
+
+def test_vectorised_gain_equals_the_naive_loop():
+    for seed in range(3):
+        og = _random_grid(seed)
+        c = sample_touch_candidates(LO, HI, 25, rng=seed)
+        pl = NextBestTouchPlanner()
+        o, d = taxel_rays(c, TaxelLayout(3, 4, 0.004))
+        L = pl.ray_lengths(LO, HI, c)
+        fast = expected_information_gain(og, o, d, L)
+        assert np.allclose(fast, expected_information_gain_naive(og, o, d, L), atol=1e-10)
+        assert np.all(fast >= -1e-12)
+
+
+def test_gain_is_zero_through_certain_cells_and_positive_otherwise():
+    grid = BoxGrid((0, 0, 0), (0.04, 0.04, 0.04), (8, 8, 8))
+    og = TouchOccupancyGrid(grid)
+    og.log_odds[:] = og.clamp(-10.0)                     # everything known free (stable bound)
+    og.log_odds[:, :, :2] = og.clamp(10.0)               # a known occupied slab at the bottom
+    o = np.array([[[0.01, 0.01, 0.06], [0.03, 0.02, 0.06]]])
+    g = expected_information_gain(og, o, np.array([[0, 0, -1.0]]), 0.08)
+    assert g[0] == 0.0
+    # one uncertain cell on a ray makes the gain positive
+    og.log_odds[2, 2, 5] = 0.0
+    assert expected_information_gain(og, o, np.array([[0, 0, -1.0]]), 0.08)[0] > 0
+    # an unknown grid: every candidate gains, the uncertain cells it would sweep
+    fresh = TouchOccupancyGrid(grid)
+    c = sample_touch_candidates(grid.lo, grid.hi, 30, rng=1)
+    o2, d2 = taxel_rays(c)
+    assert np.all(expected_information_gain(fresh, o2, d2, 0.07) > 0)
+    # a ray that misses the box gains nothing
+    assert expected_information_gain(fresh, np.array([[[1.0, 1.0, 1.0]]]), np.array([[0, 0, -1.0]]), 0.05)[0] == 0
+
+
+def test_rigid_sensor_stops_at_the_first_predicted_contact():
+    grid = BoxGrid((0, 0, 0), (0.04, 0.04, 0.04), (4, 4, 4))
+    og = TouchOccupancyGrid(grid)
+    og.log_odds[1, 1, 3] = 1.0                            # predicted contact for taxel 0 at z = 0.04
+    o = np.array([[[0.015, 0.015, 0.05], [0.035, 0.035, 0.05]]])
+    g = expected_information_gain(og, o, np.array([[0, 0, -1.0]]), 0.05, contact_tolerance=0.0)
+    dh_hit, _ = og.entropy_drops()
+    assert g[0] == pytest.approx(dh_hit[grid.flat_index([[1, 1, 3]])[0]])   # taxel 1 swept nothing
+    assert np.isclose(g, expected_information_gain_naive(og, o, np.array([[0, 0, -1.0]]), 0.05,
+                                                         contact_tolerance=0.0)).all()
+
+
+def test_planner_takes_the_argmax_and_is_reproducible():
+    og = _random_grid(5)
+    pl = NextBestTouchPlanner(n_candidates=60)
+    a, b = pl.plan(og, rng=11), pl.plan(og, rng=11)
+    assert a.index == b.index and np.array_equal(a.gains, b.gains) and np.array_equal(a.origins, b.origins)
+    assert a.index == int(np.argmax(a.gains)) and a.gains[a.index] == a.gains.max()
+    assert a.origins.shape == (30, 3) and a.face in FACE_NAMES
+    r1, r2 = RandomTouchPlanner(n_candidates=60).plan(og, rng=3), RandomTouchPlanner(n_candidates=60).plan(og, rng=3)
+    assert r1.index == r2.index and np.isnan(r1.gains).all()
+    assert select_next_best_touch([0.0, 2.0, 2.0]) == 1
