@@ -3,8 +3,13 @@
 import numpy as np
 import pytest
 
-from tactile_lib.sim.household import (HOUSEHOLD_NAMES, HOUSEHOLD_OBJECTS, HouseholdObject,
-                                       build_household_scene, household_object)
+from tactile_lib.sim.household import (
+    HOUSEHOLD_NAMES,
+    HOUSEHOLD_OBJECTS,
+    HouseholdObject,
+    build_household_scene,
+    household_object,
+)
 
 
 def test_twelve_distinct_objects_including_the_papers_named_ones():

@@ -4,7 +4,12 @@ import numpy as np
 import pytest
 
 from tactile_lib.sim.household import build_household_scene
-from tactile_lib.sim.touch import TaxelArrayConfig, guarded_touch, sample_bbox_touch, taxel_grid
+from tactile_lib.sim.touch import (
+    TaxelArrayConfig,
+    guarded_touch,
+    sample_bbox_touch,
+    taxel_grid,
+)
 
 
 @pytest.fixture(scope="module")

@@ -41,13 +41,13 @@ import numpy as np
 from .world import World, WorldConfig
 
 __all__ = [
-    "HouseholdObject",
-    "HOUSEHOLD_OBJECTS",
     "HOUSEHOLD_NAMES",
-    "household_object",
+    "HOUSEHOLD_OBJECTS",
+    "TABLE_HALF_EXTENTS",
+    "HouseholdObject",
     "HouseholdScene",
     "build_household_scene",
-    "TABLE_HALF_EXTENTS",
+    "household_object",
 ]
 
 TABLE_HALF_EXTENTS: tuple[float, float, float] = (0.4, 0.4, 0.02)

@@ -36,7 +36,7 @@ import numpy as np
 
 from ..runtime import check_rng
 
-__all__ = ["TaxelArrayConfig", "TouchResult", "taxel_grid", "guarded_touch", "sample_bbox_touch"]
+__all__ = ["TaxelArrayConfig", "TouchResult", "guarded_touch", "sample_bbox_touch", "taxel_grid"]
 
 
 @dataclass(frozen=True)
