@@ -75,9 +75,10 @@ __all__ = [
 #: Faces of the bounding box by id: outward normals +x, −x, +y, −y, +z. The bottom (−z) is never touched.
 FACE_NAMES = ("+x", "-x", "+y", "-y", "+z")
 _FACE_NORMALS = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 1.0, 0], [0, -1.0, 0], [0, 0, 1.0]])
-# in-plane axes (u, v) of the sensor on each face: side faces u horizontal, v = +z; top face u = x, v = y
-_FACE_U = np.array([[0, 1.0, 0], [0, -1.0, 0], [-1.0, 0, 0], [1.0, 0, 0], [1.0, 0, 0]])
-_FACE_V = np.array([[0, 0, 1.0], [0, 0, 1.0], [0, 0, 1.0], [0, 0, 1.0], [0, 1.0, 0]])
+# in-plane axes (u, v) of the sensor on each face: side faces u horizontal, v = +z; top face u = y, v = x
+# (columns along u, rows along v: the layout of tactile_lib.sim.touch.taxel_grid with roll 0, up to sign)
+_FACE_U = np.array([[0, 1.0, 0], [0, -1.0, 0], [-1.0, 0, 0], [1.0, 0, 0], [0, 1.0, 0]])
+_FACE_V = np.array([[0, 0, 1.0], [0, 0, 1.0], [0, 0, 1.0], [0, 0, 1.0], [1.0, 0, 0]])
 
 
 # ---------------------------------------------------------------------------------------------- config
@@ -140,14 +141,15 @@ class OccupancyConfig:
 class TaxelLayout:
     """A planar taxel array: ``rows × cols`` taxels ``pitch`` apart (m), centred on the touch point.
 
-    Defaults: 5 × 6 = 30 rays, the paper's taxel count (24 on the outer finger + 6 on the finger
-    tip of the XELA-covered gripper, murali-xavtnet §III-A) laid out as one array; pitch 4.7 mm, the
-    XELA uSkin taxel pitch (XELA Robotics, uSkin XR1944 datasheet). Rows run along the face's v
-    axis (vertical on side faces), columns along u.
+    Defaults: 6 × 5 = 30 rays, the paper's taxel count (24 on the outer finger + 6 on the finger
+    tip of the XELA-covered gripper, murali-xavtnet §III-A) laid out as one flat array; pitch 4.7 mm,
+    the XELA uSkin taxel pitch (XELA Robotics uSkin datasheet) — the same array as
+    ``tactile_lib.sim.touch.TaxelArrayConfig``. Rows run along the face's v axis (vertical on side
+    faces), columns along u.
     """
 
-    rows: int = 5
-    cols: int = 6
+    rows: int = 6
+    cols: int = 5
     pitch: float = 0.0047
 
     def __post_init__(self) -> None:

@@ -1,0 +1,568 @@
+"""Chapter 09's scenarios: active tactile object recognition by next best touch (murali-xavtnet §II-D, §III-B,
+Fig. 2(c), Fig. 5(b)).
+
+One *episode* (Fig. 2(c)): a household object (chapter 08's :mod:`tactile_lib.sim.household`) rests
+on the table with its bounding box known; an occupancy grid covers the box. Each step the strategy
+picks a touch, the simulator executes it as a guarded straight-line motion of the 30-taxel array
+(:func:`tactile_lib.sim.touch.guarded_touch`), the grid is updated with the *real* measurement
+(excited taxels hit, everything the array swept through missed), the excited taxels' positions join
+the tactile point cloud, and once the cloud holds ``N_min = 10`` points the classifier runs after
+every touch. The paper stops at confidence ``ζ = 0.8``.
+
+Strategies (§III-B): ``"active"`` — ``n_initial`` random touches (the paper's p_init), then the next
+best touch by expected information gain (:class:`~tactile_lib.visuotactile.nbt.NextBestTouchPlanner`);
+``"random"`` — the same initial touches (same random stream), then a random candidate each step;
+``"uniform"`` — the fixed 4 cm × 3 cm tile sequence over the faces from the robot side, from the
+first touch.
+
+The classifier is any callable ``cloud (n, 3) -> probabilities (n_classes,)``. The chapter's default
+is :class:`CloudKNNClassifier`, a **stand-in** for the adapted xAVTNet of chapter 08: k nearest
+neighbours on a global shape descriptor of the partial cloud (:func:`shape_descriptor`), trained on
+simulated random-touch clouds of every object (:func:`simulate_touch_clouds`). To use chapter 08's
+network instead, pass any object with ``__call__(cloud) -> proba`` (e.g. a small wrapper around its
+``predict_proba`` on one cloud).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..runtime import check_rng
+from ..sim.household import HOUSEHOLD_NAMES, build_household_scene
+from ..sim.touch import TaxelArrayConfig, guarded_touch
+from ..visuotactile.nbt import (BoxGrid, NextBestTouchPlanner, RandomTouchPlanner, TaxelLayout, TouchOccupancyGrid,
+                                TouchPlan, UniformTouchPlanner)
+from . import run_repetitions
+
+__all__ = [
+    "STRATEGIES",
+    "EpisodeConfig",
+    "Episode",
+    "shape_descriptor",
+    "CloudKNNClassifier",
+    "simulate_touch_clouds",
+    "train_stand_in_classifier",
+    "run_episode",
+    "nbt_study",
+    "touches_to_reach",
+    "strategy_summary",
+    "median_mad_curves",
+    "paired_difference",
+]
+
+STRATEGIES = ("active", "random", "uniform")
+
+
+@dataclass(frozen=True)
+class EpisodeConfig:
+    """One recognition episode (murali-xavtnet §II-D, §III-B).
+
+    Attributes
+    ----------
+    max_touches : int
+        Touch budget of an episode (30: past the paper's 27 touches of the uniform strategy).
+    n_initial : int
+        Random touches that start the active and random strategies, p_init (the paper does not state
+        the number; it compares strategies "from the third touch onwards", so 2).
+    min_points : int
+        N^T_min, points needed before the classifier runs (10, §III-B).
+    confidence : float
+        ζ, the confidence that stops an episode (0.8, §III-B).
+    stop_at_confidence : bool
+        Stop when the classifier's top probability reaches ζ (the deployed rule). Studies run the
+        whole budget and find the stopping touch afterwards (the strategies do not depend on the
+        classifier, so the touches are the same).
+    n_candidates : int
+        Monte-Carlo candidates per step, N_nbt (200; not stated in the paper).
+    resolution : float
+        Cell edge of the occupancy grid g_res, m (5 mm ≈ the taxel pitch; not stated in the paper).
+    standoff : float
+        Each approach starts this far outside the face, m.
+    taxels : TaxelArrayConfig
+        The simulated array (chapter 08: 6 × 5 taxels, 4.7 mm pitch, τ_f = 1.1).
+    """
+
+    max_touches: int = 30
+    n_initial: int = 2
+    min_points: int = 10
+    confidence: float = 0.8
+    stop_at_confidence: bool = False
+    n_candidates: int = 200
+    resolution: float = 0.005
+    standoff: float = 0.02
+    taxels: TaxelArrayConfig = field(default_factory=TaxelArrayConfig)
+
+    def __post_init__(self) -> None:
+        for name in ("max_touches", "n_candidates", "min_points"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
+                raise ValueError(f"{name} must be a positive integer; received {v!r}")
+        if isinstance(self.n_initial, bool) or not isinstance(self.n_initial, (int, np.integer)) or self.n_initial < 0:
+            raise ValueError(f"n_initial must be a non-negative integer; received {self.n_initial!r}")
+        if not 0.0 < self.confidence <= 1.0:
+            raise ValueError(f"confidence must be in (0, 1]; received {self.confidence!r}")
+        for name in ("resolution", "standoff"):
+            v = getattr(self, name)
+            if not np.isfinite(v) or v <= 0:
+                raise ValueError(f"{name} must be a positive length in m; received {v!r}")
+
+    @property
+    def layout(self) -> TaxelLayout:
+        """The planner's taxel layout, the same array as :attr:`taxels`."""
+        return TaxelLayout(rows=self.taxels.rows, cols=self.taxels.cols, pitch=self.taxels.pitch)
+
+
+# ------------------------------------------------------------------------------------------ classifier stand-in
+_Z_EDGES = np.linspace(0.0, 0.28, 15)       # heights above the table, m (the tallest object is 26 cm)
+_R_EDGES = np.linspace(0.0, 0.14, 8)        # distance from the box's vertical axis, m
+_D2_EDGES = np.linspace(0.0, 0.32, 17)      # pairwise distances, m
+
+
+def shape_descriptor(cloud, *, max_pairs_points: int = 200) -> np.ndarray:
+    """A global shape descriptor of a (partial) tactile point cloud.
+
+    The object stands on the table (z = 0) with its bounding box centred on x = y = 0, so heights
+    ``z`` and distances ``r = √(x² + y²)`` from the box's vertical axis describe its shape whatever
+    its yaw. The descriptor concatenates the normalised joint histogram of (z, r) (14 × 7 bins), the
+    normalised histogram of pairwise distances (the D2 shape distribution of Osada et al., 2002;
+    16 bins; at most ``max_pairs_points`` evenly spaced points) and the extents (height span and
+    largest r, in units of 10 cm).
+
+    Parameters
+    ----------
+    cloud : ndarray of shape (n, 3), n ≥ 1
+        World coordinates, m.
+
+    Returns
+    -------
+    ndarray of shape (116,)
+    """
+    p = np.asarray(cloud, dtype=float)
+    if p.ndim != 2 or p.shape[1] != 3 or p.shape[0] < 1:
+        raise ValueError(f"cloud must have shape (n, 3) with n >= 1, m; received shape {p.shape}")
+    if not np.all(np.isfinite(p)):
+        raise ValueError("cloud must be finite; received NaN or inf")
+    z = np.clip(p[:, 2], _Z_EDGES[0], _Z_EDGES[-1] - 1e-9)
+    r = np.clip(np.hypot(p[:, 0], p[:, 1]), _R_EDGES[0], _R_EDGES[-1] - 1e-9)
+    zr, _, _ = np.histogram2d(z, r, bins=(_Z_EDGES, _R_EDGES))
+    zr = zr.ravel() / p.shape[0]
+    q = p[np.linspace(0, p.shape[0] - 1, min(p.shape[0], max_pairs_points)).astype(int)]
+    if q.shape[0] > 1:
+        dist = np.linalg.norm(q[:, None, :] - q[None, :, :], axis=2)[np.triu_indices(q.shape[0], 1)]
+        d2 = np.histogram(np.clip(dist, 0, _D2_EDGES[-1] - 1e-9), bins=_D2_EDGES)[0] / dist.size
+    else:
+        d2 = np.zeros(_D2_EDGES.size - 1)
+    ext = np.array([np.ptp(p[:, 2]), r.max()]) / 0.1
+    return np.concatenate([zr, d2, ext])
+
+
+class CloudKNNClassifier:
+    """k-nearest-neighbour classifier of tactile point clouds on :func:`shape_descriptor` (stand-in for xAVTNet).
+
+    Probabilities are the class fractions among the ``n_neighbors`` nearest training clouds
+    (Euclidean distance between descriptors). Follows the scikit-learn estimator contract; calling
+    the fitted classifier on one cloud returns its probability vector, the interface of the episode.
+
+    Parameters
+    ----------
+    n_neighbors : int
+        k (10).
+    n_classes : int, optional
+        Length of the probability vector (default: the largest training label + 1).
+    """
+
+    def __init__(self, n_neighbors: int = 10, n_classes: int | None = None) -> None:
+        self.n_neighbors = n_neighbors
+        self.n_classes = n_classes
+
+    def fit(self, clouds: Sequence[np.ndarray], y) -> "CloudKNNClassifier":
+        y = np.asarray(y)
+        if len(clouds) != y.shape[0] or y.ndim != 1 or y.size == 0:
+            raise ValueError(f"clouds and y must be non-empty and of the same length; received {len(clouds)} and {y.shape}")
+        if not np.issubdtype(y.dtype, np.integer) or y.min() < 0:
+            raise ValueError("y must hold non-negative integer class labels")
+        if isinstance(self.n_neighbors, bool) or not isinstance(self.n_neighbors, (int, np.integer)) or self.n_neighbors < 1:
+            raise ValueError(f"n_neighbors must be a positive integer; received {self.n_neighbors!r}")
+        n_classes = int(y.max()) + 1 if self.n_classes is None else int(self.n_classes)
+        if n_classes <= y.max():
+            raise ValueError(f"n_classes={n_classes} is too small for label {int(y.max())}")
+        self.X_ = np.stack([shape_descriptor(c) for c in clouds])
+        self.y_ = y.astype(np.int64)
+        self.n_classes_ = n_classes
+        self.k_ = int(min(self.n_neighbors, y.size))
+        return self
+
+    def _check_fitted(self) -> None:
+        if not hasattr(self, "X_"):
+            from sklearn.exceptions import NotFittedError
+
+            raise NotFittedError("CloudKNNClassifier is not fitted yet; call fit(clouds, y) first")
+
+    def predict_proba(self, clouds: Sequence[np.ndarray]) -> np.ndarray:
+        """Class probabilities of each cloud, shape (n_clouds, n_classes)."""
+        self._check_fitted()
+        D = np.stack([shape_descriptor(c) for c in clouds])
+        d2 = ((D[:, None, :] - self.X_[None, :, :]) ** 2).sum(axis=2)
+        nn = np.argpartition(d2, self.k_ - 1, axis=1)[:, : self.k_]
+        out = np.zeros((D.shape[0], self.n_classes_))
+        np.add.at(out, (np.repeat(np.arange(D.shape[0]), self.k_), self.y_[nn].ravel()), 1.0 / self.k_)
+        return out
+
+    def predict(self, clouds: Sequence[np.ndarray]) -> np.ndarray:
+        return self.predict_proba(clouds).argmax(axis=1)
+
+    def __call__(self, cloud) -> np.ndarray:
+        return self.predict_proba([cloud])[0]
+
+
+def _yaw(g: np.random.Generator) -> float:
+    return float(g.uniform(0.0, 2 * np.pi))
+
+
+def simulate_touch_clouds(objects: Sequence[str] = HOUSEHOLD_NAMES, *, n_episodes: int = 6, n_touches: int = 30,
+                          min_points: int = 10, config: EpisodeConfig | None = None, rng=None):
+    """Training clouds for the stand-in classifier: random-touch episodes on every object.
+
+    Each episode places the object at a random yaw and touches it ``n_touches`` times at random
+    candidates (the random strategy's actions); the growing cloud after every touch with at least
+    ``min_points`` points is one training sample.
+
+    Returns
+    -------
+    clouds : list of ndarray (n_i, 3)
+    labels : ndarray of shape (n_samples,)
+        Index of the object in ``objects``.
+    """
+    cfg = config or EpisodeConfig()
+    g = check_rng(rng)
+    planner = RandomTouchPlanner(layout=cfg.layout, standoff=cfg.standoff, n_candidates=cfg.n_candidates)
+    clouds, labels = [], []
+    for label, name in enumerate(objects):
+        for _ in range(int(n_episodes)):
+            with build_household_scene(name, yaw=_yaw(g)) as scene:
+                grid = TouchOccupancyGrid(BoxGrid.from_resolution(*scene.aabb, cfg.resolution))
+                pts = np.zeros((0, 3))
+                for _ in range(int(n_touches)):
+                    plan = planner.plan(grid, rng=g)
+                    res = guarded_touch(scene, plan.start, plan.direction, config=cfg.taxels,
+                                        max_distance=plan.ray_length, rng=g)
+                    pts = np.vstack([pts, res.points])
+                    if pts.shape[0] >= min_points:
+                        clouds.append(pts.copy())
+                        labels.append(label)
+    return clouds, np.asarray(labels, dtype=np.int64)
+
+
+def train_stand_in_classifier(objects: Sequence[str] = HOUSEHOLD_NAMES, *, n_episodes: int = 6, n_neighbors: int = 10,
+                              config: EpisodeConfig | None = None, rng=None) -> CloudKNNClassifier:
+    """:class:`CloudKNNClassifier` fitted on :func:`simulate_touch_clouds` (the chapter's stand-in for xAVTNet)."""
+    cfg = config or EpisodeConfig()
+    clouds, y = simulate_touch_clouds(objects, n_episodes=n_episodes, n_touches=cfg.max_touches,
+                                      min_points=cfg.min_points, config=cfg, rng=rng)
+    return CloudKNNClassifier(n_neighbors=n_neighbors, n_classes=len(objects)).fit(clouds, y)
+
+
+# ------------------------------------------------------------------------------------------ episode
+@dataclass
+class Episode:
+    """One recognition episode, touch by touch (index ``t`` = touch ``t + 1``).
+
+    Attributes
+    ----------
+    strategy : str
+    label : int or None
+        True class, when known.
+    box : BoxGrid
+        The bounding box and its cells.
+    starts, directions : ndarray of shape (T, 3)
+        Sensor centre at the start of each approach (m) and its direction.
+    faces : list of str
+        Face of each touch.
+    chosen_gain : ndarray of shape (T,)
+        Expected information gain of the executed touch, bits (NaN for random / uniform choices).
+    entropy : ndarray of shape (T + 1,)
+        Grid entropy before the first touch and after each touch (Eq. 9), bits.
+    travel : ndarray of shape (T,)
+        How far the array moved, m.
+    n_points : ndarray of shape (T,)
+        Size of the tactile cloud after each touch.
+    probabilities : ndarray of shape (T, n_classes)
+        Classifier output after each touch; NaN while the cloud has fewer than ``min_points`` points.
+    points : ndarray of shape (n, 3)
+        The tactile cloud, m; ``point_touch`` (n,) the touch that gave each point.
+    taxel_origins : ndarray of shape (T, k, 3)
+        The taxels at the start of each approach; ``excited`` (T, k) the taxels in contact.
+    history : list of dict
+        With ``keep_history``: per touch the grid's log-odds after it (float32), the candidates'
+        centres and gains, and the chosen index.
+    """
+
+    strategy: str
+    label: int | None
+    box: BoxGrid
+    starts: np.ndarray
+    directions: np.ndarray
+    faces: list
+    chosen_gain: np.ndarray
+    entropy: np.ndarray
+    travel: np.ndarray
+    n_points: np.ndarray
+    probabilities: np.ndarray
+    points: np.ndarray
+    point_touch: np.ndarray
+    taxel_origins: np.ndarray
+    excited: np.ndarray
+    history: list = field(default_factory=list)
+
+    @property
+    def n_touches(self) -> int:
+        return int(self.starts.shape[0])
+
+    def confidence(self) -> np.ndarray:
+        """Top class probability after each touch, shape (T,) (NaN before the classifier runs)."""
+        return np.max(self.probabilities, axis=1)
+
+    def true_class_probability(self) -> np.ndarray:
+        """Probability of the true class after each touch, shape (T,)."""
+        if self.label is None:
+            raise ValueError("the episode has no true label")
+        return self.probabilities[:, self.label]
+
+    def stopping_touch(self, threshold: float = 0.8) -> int | None:
+        """First touch (1-based) after which the top probability reaches ``threshold``; None if never."""
+        c = np.nan_to_num(self.confidence(), nan=-1.0)
+        hit = np.flatnonzero(c >= threshold)
+        return int(hit[0]) + 1 if hit.size else None
+
+
+def _planner_for(strategy: str, cfg: EpisodeConfig):
+    kw = dict(layout=cfg.layout, standoff=cfg.standoff)
+    if strategy == "active":
+        return NextBestTouchPlanner(n_candidates=cfg.n_candidates, **kw)
+    if strategy == "random":
+        return RandomTouchPlanner(n_candidates=cfg.n_candidates, **kw)
+    if strategy == "uniform":
+        return UniformTouchPlanner(**kw)
+    raise ValueError(f"strategy must be one of {', '.join(STRATEGIES)}; received {strategy!r}")
+
+
+def run_episode(scene, classifier: Callable[[np.ndarray], np.ndarray], strategy: str = "active", *,
+                config: EpisodeConfig | None = None, label: int | None = None, keep_history: bool = False,
+                rng=None) -> Episode:
+    """One active tactile recognition episode on a household scene (murali-xavtnet Fig. 2(c)).
+
+    Parameters
+    ----------
+    scene : tactile_lib.sim.household.HouseholdScene
+        The object on the table; ``scene.aabb`` is the known bounding box.
+    classifier : callable
+        ``cloud (n, 3) -> probabilities (n_classes,)``.
+    strategy : {"active", "random", "uniform"}
+    config : EpisodeConfig, optional
+    label : int, optional
+        The true class (stored for evaluation; the episode never uses it).
+    keep_history : bool
+        Keep grids and candidates per touch (for recordings).
+    rng : seed or Generator
+        Three child streams: the initial random touches (shared by ``active`` and ``random`` for
+        the same seed), the planner's candidates, and the touch noise.
+
+    Returns
+    -------
+    Episode
+    """
+    cfg = config or EpisodeConfig()
+    if not callable(classifier):
+        raise TypeError(f"classifier must be callable: cloud (n, 3) -> probabilities; received {type(classifier).__name__}")
+    planner = _planner_for(strategy, cfg)
+    g_init, g_plan, g_touch = check_rng(rng).spawn(3)
+    initial = RandomTouchPlanner(n_candidates=cfg.n_candidates, layout=cfg.layout, standoff=cfg.standoff)
+    lo, hi = (np.asarray(a, dtype=float) for a in scene.aabb)
+    box = BoxGrid.from_resolution(lo, hi, cfg.resolution)
+    grid = TouchOccupancyGrid(box)
+    k = cfg.taxels.n_taxels
+    starts, dirs, faces, gains, travel, npts, probs = [], [], [], [], [], [], []
+    origins_all, excited_all, history = [], [], []
+    entropy = [grid.entropy()]
+    points = [np.zeros((0, 3))]
+    point_touch = [np.zeros(0, dtype=np.int64)]
+    n_classes = None
+    for t in range(cfg.max_touches):
+        if strategy == "uniform":
+            plan: TouchPlan = planner.plan(grid, touch_index=t)
+        elif t < cfg.n_initial:
+            plan = initial.plan(grid, rng=g_init)
+        else:
+            plan = planner.plan(grid, rng=g_plan)
+        res = guarded_touch(scene, plan.start, plan.direction, config=cfg.taxels, max_distance=plan.ray_length,
+                            rng=g_touch)
+        grid.integrate_touch(res.taxel_origins, res.direction, np.full(k, res.travel), res.excited)
+        points.append(res.points)
+        point_touch.append(np.full(res.points.shape[0], t, dtype=np.int64))
+        cloud = np.vstack(points)
+        if cloud.shape[0] >= cfg.min_points:
+            p = np.asarray(classifier(cloud), dtype=float)
+            if p.ndim != 1 or not np.all(np.isfinite(p)):
+                raise ValueError(f"the classifier must return a finite (n_classes,) vector; received shape {p.shape}")
+            n_classes = p.size if n_classes is None else n_classes
+        else:
+            p = None
+        probs.append(p)
+        starts.append(plan.start)
+        dirs.append(plan.direction)
+        faces.append(plan.face)
+        gains.append(float(plan.gains[plan.index]) if strategy == "active" and t >= cfg.n_initial else np.nan)
+        travel.append(res.travel)
+        npts.append(cloud.shape[0])
+        entropy.append(grid.entropy())
+        origins_all.append(res.taxel_origins)
+        excited_all.append(res.excited)
+        if keep_history:
+            history.append({"log_odds": grid.log_odds.astype(np.float32),
+                            "candidates": plan.candidates.centres.copy(), "gains": np.asarray(plan.gains).copy(),
+                            "chosen": plan.index, "normals": plan.candidates.normals.copy()})
+        if cfg.stop_at_confidence and p is not None and p.max() >= cfg.confidence:
+            break
+    n_classes = n_classes or 1
+    P = np.stack([np.full(n_classes, np.nan) if p is None else p for p in probs])
+    return Episode(strategy, label, box, np.array(starts), np.array(dirs), faces, np.array(gains), np.array(entropy),
+                   np.array(travel), np.array(npts), P, np.vstack(points), np.concatenate(point_touch),
+                   np.stack(origins_all), np.stack(excited_all), history)
+
+
+# ------------------------------------------------------------------------------------------ study
+def _study_repetition(*, rng, repetition, objects, classifier, strategies, config):
+    rows = []
+    for label, name in enumerate(objects):
+        g_obj = rng.spawn(1)[0]
+        yaw = _yaw(g_obj)
+        episode_seed = g_obj.integers(2**63)
+        with build_household_scene(name, yaw=yaw) as scene:
+            for strategy in strategies:
+                ep = run_episode(scene, classifier, strategy, config=config, label=label,
+                                 rng=np.random.default_rng(episode_seed))
+                conf = ep.confidence()
+                p_true = ep.true_class_probability()
+                pred = np.nanargmax(np.nan_to_num(ep.probabilities, nan=-1.0), axis=1)
+                for t in range(ep.n_touches):
+                    rows.append({"object": name, "label": label, "yaw": yaw, "strategy": strategy, "touch": t + 1,
+                                 "n_points": int(ep.n_points[t]), "confidence": float(conf[t]),
+                                 "p_true": float(p_true[t]),
+                                 "correct": bool(np.isfinite(conf[t]) and pred[t] == label),
+                                 "entropy": float(ep.entropy[t + 1]), "gain": float(ep.chosen_gain[t])})
+    return rows
+
+
+def nbt_study(classifier: Callable[[np.ndarray], np.ndarray], *, objects: Sequence[str] = HOUSEHOLD_NAMES,
+              n_repetitions: int = 3, strategies: Sequence[str] = STRATEGIES, config: EpisodeConfig | None = None,
+              rng=None, n_jobs: int = 1, progress: bool = False):
+    """Every object × repetitions × strategies, the whole touch budget each (murali-xavtnet Fig. 5(b)).
+
+    Each repetition places each object at a new random yaw; the three strategies touch the same
+    placement with the same episode seed (so active and random share their initial touches).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (repetition, object, strategy, touch): ``n_points``, ``confidence`` (top
+        probability), ``p_true`` (probability of the true object), ``correct`` (top class is the
+        object), ``entropy`` (grid, bits), ``gain`` (expected gain of the executed touch, bits).
+    """
+    cfg = config or EpisodeConfig()
+    for s in strategies:
+        _planner_for(s, cfg)
+    return run_repetitions(_study_repetition, n_repetitions, rng=rng, n_jobs=n_jobs, progress=progress,
+                           desc="next best touch", objects=tuple(objects), classifier=classifier,
+                           strategies=tuple(strategies), config=cfg)
+
+
+def touches_to_reach(frame, threshold: float = 0.8, column: str = "p_true"):
+    """Touches until ``column`` first reaches ``threshold``, per episode.
+
+    Parameters
+    ----------
+    frame : DataFrame from :func:`nbt_study`
+    threshold : float
+        ζ = 0.8.
+    column : str
+        ``"p_true"`` (the true object's probability reaches ζ: recognised with 80 % confidence, the
+        quantity of §III-B) or ``"confidence"`` (the top probability: the stopping rule).
+
+    Returns
+    -------
+    DataFrame
+        One row per (repetition, object, strategy): ``touches`` (first touch reaching it; the budget
+        + 1 when it never does, a censored value), ``reached`` (bool).
+    """
+    f = frame.copy()
+    f["_ok"] = f[column].fillna(-1.0) >= threshold
+    budget = int(f["touch"].max())
+    keys = ["repetition", "object", "strategy"]
+
+    def first(g):
+        hit = g.loc[g["_ok"], "touch"]
+        return int(hit.min()) if len(hit) else budget + 1
+
+    out = f.groupby(keys, sort=False).apply(first, include_groups=False).rename("touches").reset_index()
+    out["reached"] = out["touches"] <= budget
+    return out
+
+
+def _mad(x) -> float:
+    x = np.asarray(x, dtype=float)
+    return float(np.median(np.abs(x - np.median(x))))
+
+
+def strategy_summary(frame, threshold: float = 0.8, at_touch: int = 10):
+    """Per strategy: median and MAD of the touches to reach ζ (censored at the budget + 1), the
+    fraction of episodes that reach it, and the accuracy after ``at_touch`` touches."""
+    import pandas as pd
+
+    ttr = touches_to_reach(frame, threshold)
+    rows = []
+    for s, g in ttr.groupby("strategy", sort=False):
+        at = frame[(frame["strategy"] == s) & (frame["touch"] == at_touch)]
+        rows.append({"strategy": s, "median_touches": float(np.median(g["touches"])), "mad_touches": _mad(g["touches"]),
+                     "mean_touches": float(g["touches"].mean()), "reached": float(g["reached"].mean()),
+                     f"accuracy_at_{at_touch}": float(at["correct"].mean()), "episodes": len(g)})
+    return pd.DataFrame(rows).set_index("strategy")
+
+
+def median_mad_curves(frame, column: str = "p_true", *, from_touch: int = 3):
+    """Median and median absolute deviation of ``column`` per strategy and touch (Fig. 5(b); from the third touch).
+
+    Touches before the classifier runs count as probability 0."""
+    f = frame[frame["touch"] >= from_touch].copy()
+    f[column] = f[column].fillna(0.0)
+    g = f.groupby(["strategy", "touch"], sort=False)[column]
+    out = g.median().rename("median").to_frame()
+    out["mad"] = g.apply(_mad)
+    return out.reset_index()
+
+
+def paired_difference(values_a, values_b, *, n_boot: int = 2000, rng=None) -> tuple[float, tuple[float, float]]:
+    """Mean of ``b − a`` over paired episodes and its 95 % bootstrap interval.
+
+    Parameters
+    ----------
+    values_a, values_b : array of shape (n,)
+        The same episodes (repetition × object) under two strategies.
+
+    Returns
+    -------
+    mean, (low, high)
+    """
+    a = np.asarray(values_a, dtype=float)
+    b = np.asarray(values_b, dtype=float)
+    if a.shape != b.shape or a.ndim != 1 or a.size < 2:
+        raise ValueError(f"values_a and values_b must be paired 1-D arrays of >= 2 episodes; received {a.shape}, {b.shape}")
+    if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+        raise ValueError("values must be finite")
+    d = b - a
+    g = check_rng(rng)
+    idx = g.integers(0, d.size, size=(int(n_boot), d.size))
+    boots = d[idx].mean(axis=1)
+    return float(d.mean()), (float(np.quantile(boots, 0.025)), float(np.quantile(boots, 0.975)))

@@ -1,0 +1,166 @@
+"""Chapter 09's scenarios: episodes on the household objects, the stand-in classifier, study summaries."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tactile_lib.experiments.nbt import (CloudKNNClassifier, EpisodeConfig, median_mad_curves, nbt_study,
+                                         paired_difference, run_episode, shape_descriptor, simulate_touch_clouds,
+                                         strategy_summary, touches_to_reach)
+from tactile_lib.sim.household import build_household_scene
+from tactile_lib.sim.touch import guarded_touch
+from tactile_lib.visuotactile.nbt import NextBestTouchPlanner, TouchOccupancyGrid, BoxGrid
+
+SMALL = EpisodeConfig(max_touches=6, n_candidates=40, resolution=0.01)
+
+
+class _Uniform:
+    """A classifier that knows nothing: equal probabilities."""
+
+    def __call__(self, cloud):
+        return np.full(3, 1 / 3)
+
+
+@pytest.fixture(scope="module")
+def scene():
+    s = build_household_scene("sugar_box", yaw=0.3)
+    yield s
+    s.close()
+
+
+def test_planner_taxels_are_the_simulated_array(scene):
+    cfg = EpisodeConfig()
+    grid = TouchOccupancyGrid(BoxGrid.from_resolution(*scene.aabb, cfg.resolution))
+    plan = NextBestTouchPlanner(layout=cfg.layout, standoff=cfg.standoff, n_candidates=30).plan(grid, rng=0)
+    res = guarded_touch(scene, plan.start, plan.direction, config=cfg.taxels, max_distance=plan.ray_length, rng=0)
+    a = np.round(np.sort(plan.origins, axis=0), 9)
+    b = np.round(np.sort(res.taxel_origins, axis=0), 9)
+    assert np.allclose(a, b)                                # the predicted rays are the executed rays
+
+
+def test_same_seed_same_episode(scene):
+    a = run_episode(scene, _Uniform(), "active", config=SMALL, label=0, rng=5)
+    b = run_episode(scene, _Uniform(), "active", config=SMALL, label=0, rng=5)
+    assert np.array_equal(a.starts, b.starts) and np.array_equal(a.points, b.points)
+    assert np.array_equal(a.entropy, b.entropy) and np.array_equal(a.chosen_gain, b.chosen_gain, equal_nan=True)
+    c = run_episode(scene, _Uniform(), "active", config=SMALL, label=0, rng=6)
+    assert not np.array_equal(a.starts, c.starts)
+
+
+def test_active_and_random_share_the_initial_touches(scene):
+    a = run_episode(scene, _Uniform(), "active", config=SMALL, rng=9)
+    r = run_episode(scene, _Uniform(), "random", config=SMALL, rng=9)
+    n = SMALL.n_initial
+    assert np.array_equal(a.starts[:n], r.starts[:n]) and not np.array_equal(a.starts[n:], r.starts[n:])
+    assert np.all(np.isnan(a.chosen_gain[:n])) and np.all(a.chosen_gain[n:] >= 0)
+
+
+def test_episode_records_touches_grid_and_cloud(scene):
+    ep = run_episode(scene, _Uniform(), "uniform", config=SMALL, label=1, keep_history=True, rng=0)
+    assert ep.n_touches == 6 and ep.entropy.shape == (7,) and np.all(np.diff(ep.n_points) >= 0)
+    assert ep.entropy[-1] < ep.entropy[0]                   # the real touches taught the grid something
+    assert ep.points.shape == (ep.n_points[-1], 3) and ep.point_touch.shape == (ep.n_points[-1],)
+    lo, hi = scene.aabb
+    assert np.all(ep.points >= lo - 0.002) and np.all(ep.points <= hi + 0.002)
+    assert np.all(ep.directions[:, 2] <= 0)                 # never from below
+    before = ep.n_points < SMALL.min_points
+    assert np.all(np.isnan(ep.probabilities[before])) and np.allclose(ep.probabilities[~before], 1 / 3)
+    assert len(ep.history) == 6 and ep.history[0]["log_odds"].shape == ep.box.shape
+    assert ep.stopping_touch(0.8) is None and ep.stopping_touch(0.3) == int(np.argmax(~before)) + 1
+
+
+def test_episode_stops_at_confidence(scene):
+    class Sure:
+        def __call__(self, cloud):
+            return np.array([0.9, 0.1])
+
+    cfg = EpisodeConfig(max_touches=20, n_candidates=30, resolution=0.01, stop_at_confidence=True)
+    ep = run_episode(scene, Sure(), "random", config=cfg, rng=1)
+    assert ep.n_points[-1] >= cfg.min_points and ep.n_points[-2] < cfg.min_points and ep.n_touches < 20
+
+
+def test_episode_rejects_bad_arguments(scene):
+    with pytest.raises(ValueError, match="strategy"):
+        run_episode(scene, _Uniform(), "greedy", config=SMALL)
+    with pytest.raises(TypeError, match="callable"):
+        run_episode(scene, None, config=SMALL)
+    with pytest.raises(ValueError, match="max_touches"):
+        EpisodeConfig(max_touches=0)
+    with pytest.raises(ValueError, match="confidence"):
+        EpisodeConfig(confidence=1.5)
+
+    class Broken:
+        def __call__(self, cloud):
+            return np.array([np.nan, 1.0])
+
+    with pytest.raises(ValueError, match="classifier"):
+        run_episode(scene, Broken(), "random", config=EpisodeConfig(max_touches=8, resolution=0.01), rng=0)
+
+
+def test_shape_descriptor_and_knn_stand_in():
+    rng = np.random.default_rng(0)
+    cyl = lambda r, h, n: np.c_[r * np.cos(a := rng.uniform(0, 2 * np.pi, n)), r * np.sin(a), rng.uniform(0, h, n)]
+    d = shape_descriptor(cyl(0.04, 0.2, 50))
+    assert d.shape == (116,) and np.isclose(d[:98].sum(), 1.0) and np.isclose(d[98:114].sum(), 1.0)
+    assert np.allclose(shape_descriptor(cyl(0.04, 0.2, 1))[98:114], 0)
+    with pytest.raises(ValueError, match="finite"):
+        shape_descriptor(np.array([[0, 0, np.nan]]))
+    clouds = [cyl(0.03, 0.1, 30) for _ in range(10)] + [cyl(0.07, 0.25, 30) for _ in range(10)]
+    y = np.repeat([0, 1], 10)
+    clf = CloudKNNClassifier(n_neighbors=5, n_classes=3)
+    from sklearn.exceptions import NotFittedError
+
+    with pytest.raises(NotFittedError):
+        clf(clouds[0])
+    assert clf.fit(clouds, y) is clf and clf.n_neighbors == 5
+    p = clf(cyl(0.07, 0.25, 25))
+    assert p.shape == (3,) and np.isclose(p.sum(), 1) and p[1] == 1.0
+    assert np.array_equal(clf.predict([cyl(0.03, 0.1, 20)]), [0])
+
+
+def test_simulated_training_clouds_grow_per_touch():
+    clouds, y = simulate_touch_clouds(("soda_can", "tissue_box"), n_episodes=1, n_touches=8,
+                                      config=EpisodeConfig(n_candidates=20, resolution=0.01), rng=0)
+    assert len(clouds) == y.size and set(y.tolist()) <= {0, 1} and all(c.shape[0] >= 10 for c in clouds)
+
+
+def _frame():
+    rows = []
+    for rep in range(2):
+        for strategy, reach in (("active", 3), ("random", 5), ("uniform", 99)):
+            for t in range(1, 7):
+                p = 0.9 if t >= reach else 0.2
+                rows.append({"repetition": rep, "object": "o", "strategy": strategy, "touch": t, "p_true": p,
+                             "confidence": p, "correct": p > 0.5})
+    return pd.DataFrame(rows)
+
+
+def test_touches_to_reach_is_censored_at_the_budget():
+    ttr = touches_to_reach(_frame(), 0.8)
+    got = ttr.set_index(["repetition", "strategy"])["touches"]
+    assert got[(0, "active")] == 3 and got[(1, "random")] == 5 and got[(0, "uniform")] == 7
+    assert not ttr.set_index(["repetition", "strategy"])["reached"][(0, "uniform")]
+    s = strategy_summary(_frame(), at_touch=4)
+    assert s.loc["active", "accuracy_at_4"] == 1.0 and s.loc["random", "accuracy_at_4"] == 0.0
+    curves = median_mad_curves(_frame())
+    assert curves["touch"].min() == 3 and set(curves["strategy"]) == {"active", "random", "uniform"}
+
+
+def test_paired_difference_interval():
+    m, (lo, hi) = paired_difference(np.zeros(20), np.arange(20.0), rng=0)
+    assert m == pytest.approx(9.5) and lo < 9.5 < hi and lo > 0
+    with pytest.raises(ValueError, match="paired"):
+        paired_difference([1.0], [2.0])
+
+
+def test_study_is_tidy_and_reproducible():
+    class Const:
+        def __call__(self, cloud):
+            return np.array([0.85, 0.15])
+
+    cfg = EpisodeConfig(max_touches=4, n_candidates=20, resolution=0.01, min_points=1)
+    a = nbt_study(Const(), objects=("soda_can", "tape"), n_repetitions=1, config=cfg, rng=3)
+    b = nbt_study(Const(), objects=("soda_can", "tape"), n_repetitions=1, config=cfg, rng=3)
+    pd.testing.assert_frame_equal(a, b)
+    assert len(a) == 2 * 3 * 4 and set(a["strategy"]) == {"active", "random", "uniform"}
+    assert a.loc[a["object"] == "tape", "p_true"].max() <= 0.15 + 1e-12     # label 1: probability 0.15
