@@ -1,0 +1,73 @@
+"""Benchmarks of chapter 09 (``tactile-workbook bench``): next best touch (murali-xavtnet §II-D).
+
+* the expected information gain (Eq. 11) of 200 candidate touches × 30 taxel rays on a 32³ grid —
+  target ≤ 20 ms (issue 15), against the same computation one candidate and one ray at a time in
+  Python (:func:`~tactile_lib.visuotactile.nbt.expected_information_gain_naive`; ``quick`` times
+  20 candidates of it and scales to 200);
+* one active recognition episode at default scale (30 touches on the mug, stand-in classifier) —
+  target ≤ 5 s (issue 15).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from . import BenchResult, timeit
+from ..visuotactile.nbt import (BoxGrid, NextBestTouchPlanner, TouchOccupancyGrid, expected_information_gain,
+                                expected_information_gain_naive, sample_touch_candidates, taxel_rays)
+
+__all__ = ["benchmarks", "gain_problem", "gain_times", "episode_time"]
+
+
+def gain_problem(n_candidates: int = 200, cells: int = 32, seed: int = 0):
+    """A 32³ grid over a 12 × 12 × 20 cm box with a partly observed cylinder, and the candidates' rays."""
+    lo, hi = np.array([-0.06, -0.06, 0.0]), np.array([0.06, 0.06, 0.2])
+    grid = TouchOccupancyGrid(BoxGrid(tuple(lo), tuple(hi), (cells, cells, cells)))
+    c = grid.grid.cell_centres()
+    r = np.hypot(c[..., 0], c[..., 1])
+    rng = np.random.default_rng(seed)
+    seen = rng.random(grid.grid.shape) < 0.3
+    grid.log_odds = np.where(seen, np.where(r < 0.04, 1.7, -1.2), 0.0)
+    cand = sample_touch_candidates(lo, hi, n_candidates, rng=seed)
+    origins, dirs = taxel_rays(cand)
+    lengths = NextBestTouchPlanner().ray_lengths(lo, hi, cand)
+    return grid, origins, dirs, lengths
+
+
+def gain_times(quick: bool = False) -> tuple[float, float]:
+    """(vectorised, naive) seconds for the expected gain of 200 candidates × 30 rays on a 32³ grid."""
+    grid, o, d, L = gain_problem()
+    fast = timeit(lambda: expected_information_gain(grid, o, d, L), repeat=5 if quick else 10)
+    n = 20 if quick else 200
+    t0 = time.perf_counter()
+    expected_information_gain_naive(grid, o[:n], d[:n], L[:n])
+    naive = (time.perf_counter() - t0) * (200 / n)
+    return fast, naive
+
+
+def episode_time() -> float:
+    """Wall time of one active episode at default scale (30 touches on the mug), s."""
+    from ..experiments.nbt import CloudKNNClassifier, run_episode
+    from ..sim.household import build_household_scene
+
+    rng = np.random.default_rng(0)
+    clf = CloudKNNClassifier().fit([rng.normal(0, 0.05, (30, 3)) for _ in range(400)], np.arange(400) % 12)
+    with build_household_scene("mug", yaw=0.3) as scene:
+        t0 = time.perf_counter()
+        run_episode(scene, clf, "active", label=5, rng=1)
+        return time.perf_counter() - t0
+
+
+def benchmarks(quick: bool) -> list[BenchResult]:
+    """The chapter's benchmark figures (see the module docstring)."""
+    fast, naive = gain_times(quick)
+    ep = episode_time()
+    return [
+        BenchResult("expected gain, 200 cand. x 30 rays, 32^3 grid", 1e3 * fast, "ms", 20.0, False,
+                    f"issue 15; per-ray Python loop {1e3 * naive:.0f} ms"),
+        BenchResult("expected gain: speed-up over the per-ray loop", naive / fast, "x", 10.0, True,
+                    "vectorised traversal vs one ray at a time"),
+        BenchResult("one active episode (30 touches, mug)", ep, "s", 5.0, False, "issue 15"),
+    ]
