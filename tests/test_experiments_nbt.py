@@ -164,3 +164,9 @@ def test_study_is_tidy_and_reproducible():
     pd.testing.assert_frame_equal(a, b)
     assert len(a) == 2 * 3 * 4 and set(a["strategy"]) == {"active", "random", "uniform"}
     assert a.loc[a["object"] == "tape", "p_true"].max() <= 0.15 + 1e-12     # label 1: probability 0.15
+
+
+def test_episode_whose_cloud_never_reaches_min_points(scene):
+    cfg = EpisodeConfig(max_touches=2, n_candidates=20, resolution=0.01, min_points=10_000)
+    ep = run_episode(scene, _Uniform(), "random", config=cfg, label=7, rng=0)
+    assert np.all(np.isnan(ep.true_class_probability())) and ep.stopping_touch() is None

@@ -329,6 +329,8 @@ class Episode:
         """Probability of the true class after each touch, shape (T,)."""
         if self.label is None:
             raise ValueError("the episode has no true label")
+        if self.label >= self.probabilities.shape[1]:
+            return np.full(self.n_touches, np.nan)
         return self.probabilities[:, self.label]
 
     def stopping_touch(self, threshold: float = 0.8) -> int | None:
@@ -426,7 +428,8 @@ def run_episode(scene, classifier: Callable[[np.ndarray], np.ndarray], strategy:
                             "chosen": plan.index, "normals": plan.candidates.normals.copy()})
         if cfg.stop_at_confidence and p is not None and p.max() >= cfg.confidence:
             break
-    n_classes = n_classes or 1
+    if n_classes is None:       # the classifier never ran: the cloud stayed below min_points
+        n_classes = getattr(classifier, "n_classes_", None) or (label + 1 if label is not None else 1)
     P = np.stack([np.full(n_classes, np.nan) if p is None else p for p in probs])
     return Episode(strategy, label, box, np.array(starts), np.array(dirs), faces, np.array(gains), np.array(entropy),
                    np.array(travel), np.array(npts), P, np.vstack(points), np.concatenate(point_touch),
@@ -449,6 +452,7 @@ def _study_repetition(*, rng, repetition, objects, classifier, strategies, confi
                 pred = np.nanargmax(np.nan_to_num(ep.probabilities, nan=-1.0), axis=1)
                 for t in range(ep.n_touches):
                     rows.append({"object": name, "label": label, "yaw": yaw, "strategy": strategy, "touch": t + 1,
+                                 "face": ep.faces[t], "contact": bool(ep.excited[t].any()),
                                  "n_points": int(ep.n_points[t]), "confidence": float(conf[t]),
                                  "p_true": float(p_true[t]),
                                  "correct": bool(np.isfinite(conf[t]) and pred[t] == label),
@@ -467,7 +471,8 @@ def nbt_study(classifier: Callable[[np.ndarray], np.ndarray], *, objects: Sequen
     Returns
     -------
     pandas.DataFrame
-        One row per (repetition, object, strategy, touch): ``n_points``, ``confidence`` (top
+        One row per (repetition, object, strategy, touch): ``face`` of the touch, ``contact`` (any
+        taxel on the object), ``n_points`` (cloud size), ``confidence`` (top
         probability), ``p_true`` (probability of the true object), ``correct`` (top class is the
         object), ``entropy`` (grid, bits), ``gain`` (expected gain of the executed touch, bits).
     """
