@@ -122,6 +122,12 @@ def test_simulated_training_clouds_grow_per_touch():
     clouds, y = simulate_touch_clouds(("soda_can", "tissue_box"), n_episodes=1, n_touches=8,
                                       config=EpisodeConfig(n_candidates=20, resolution=0.01), rng=0)
     assert len(clouds) == y.size and set(y.tolist()) <= {0, 1} and all(c.shape[0] >= 10 for c in clouds)
+    c2, y2 = simulate_touch_clouds(("soda_can",), n_episodes=1, n_touches=6, strategy="uniform",
+                                   config=EpisodeConfig(n_candidates=20, resolution=0.01), rng=0)
+    assert len(c2) == y2.size > 0 and all(c.shape[0] >= 10 for c in c2)
+    assert all(b.shape[0] >= a.shape[0] for a, b in zip(c2, c2[1:]))      # one growing cloud
+    with pytest.raises(ValueError, match="strategy"):
+        simulate_touch_clouds(("soda_can",), strategy="greedy")
 
 
 def _frame():
@@ -170,3 +176,31 @@ def test_episode_whose_cloud_never_reaches_min_points(scene):
     cfg = EpisodeConfig(max_touches=2, n_candidates=20, resolution=0.01, min_points=10_000)
     ep = run_episode(scene, _Uniform(), "random", config=cfg, label=7, rng=0)
     assert np.all(np.isnan(ep.true_class_probability())) and ep.stopping_touch() is None
+
+
+def test_recording_and_figures_of_an_episode(scene, tmp_path, monkeypatch):
+    import matplotlib.figure
+
+    from tactile_lib.recording import nbt as nbt_rec
+    from tactile_lib.recording import read_entity_paths, start_recording
+    from tactile_lib.viz import nbt as vn
+
+    ep = run_episode(scene, _Uniform(), "active", config=SMALL, label=1, keep_history=True, rng=2)
+    monkeypatch.setenv("TACTILE_RERUN", "on")
+    rec = start_recording("09_test", blueprint=nbt_rec.blueprint(), folder=tmp_path)
+    nbt_rec.log_episode(rec, ep, class_names=["a", "b", "c"])
+    paths = read_entity_paths(rec.close())
+    for e in ("/grid/occupied", "/grid/entropy", "/world/candidates", "/world/touch", "/world/taxels",
+              "/points/tactile", "/learning/probabilities", "/learning/touch", "/world/bbox"):
+        assert e in paths
+    plain = run_episode(scene, _Uniform(), "random", config=SMALL, rng=2)
+    with pytest.raises(ValueError, match="keep_history"):
+        nbt_rec.log_episode(start_recording("09_test2", folder=tmp_path), plain)
+    g = nbt_rec.gain_colors([0.0, 1.0, np.nan])
+    assert g.shape == (3, 4) and g[2, 0] == 150 and tuple(g[1, :3]) == (253, 231, 37)
+    frame = _frame()
+    for fig in (vn.plot_confidence_curves(median_mad_curves(frame)), vn.plot_touches_to_reach(touches_to_reach(frame)),
+                vn.plot_grid_slices(1 / (1 + np.exp(-ep.history[-1]["log_odds"])), ep.box), vn.plot_episode({"active": ep})):
+        assert isinstance(fig, matplotlib.figure.Figure)
+    with pytest.raises(ValueError, match="probabilities"):
+        vn.plot_grid_slices(np.zeros((2, 2)), ep.box)

@@ -222,13 +222,18 @@ def _yaw(g: np.random.Generator) -> float:
     return float(g.uniform(0.0, 2 * np.pi))
 
 
-def simulate_touch_clouds(objects: Sequence[str] = HOUSEHOLD_NAMES, *, n_episodes: int = 6, n_touches: int = 30,
-                          min_points: int = 10, config: EpisodeConfig | None = None, rng=None):
-    """Training clouds for the stand-in classifier: random-touch episodes on every object.
+def _no_classifier(cloud):
+    return np.zeros(1)
 
-    Each episode places the object at a random yaw and touches it ``n_touches`` times at random
-    candidates (the random strategy's actions); the growing cloud after every touch with at least
-    ``min_points`` points is one training sample.
+
+def simulate_touch_clouds(objects: Sequence[str] = HOUSEHOLD_NAMES, *, n_episodes: int = 6, n_touches: int = 30,
+                          min_points: int = 10, strategy: str = "random", config: EpisodeConfig | None = None,
+                          rng=None):
+    """Training clouds for the stand-in classifier: touch episodes on every object.
+
+    Each episode places the object at a random yaw and touches it ``n_touches`` times with
+    ``strategy`` (default: random candidates, the random strategy's actions); the growing cloud after
+    every touch with at least ``min_points`` points is one training sample.
 
     Returns
     -------
@@ -237,12 +242,23 @@ def simulate_touch_clouds(objects: Sequence[str] = HOUSEHOLD_NAMES, *, n_episode
         Index of the object in ``objects``.
     """
     cfg = config or EpisodeConfig()
+    _planner_for(strategy, cfg)
     g = check_rng(rng)
     planner = RandomTouchPlanner(layout=cfg.layout, standoff=cfg.standoff, n_candidates=cfg.n_candidates)
+    ep_cfg = EpisodeConfig(max_touches=int(n_touches), n_initial=cfg.n_initial, min_points=10**9,
+                           n_candidates=cfg.n_candidates, resolution=cfg.resolution, standoff=cfg.standoff,
+                           taxels=cfg.taxels)
     clouds, labels = [], []
     for label, name in enumerate(objects):
         for _ in range(int(n_episodes)):
             with build_household_scene(name, yaw=_yaw(g)) as scene:
+                if strategy != "random":
+                    ep = run_episode(scene, _no_classifier, strategy, config=ep_cfg, rng=g)
+                    for t in range(ep.n_touches):
+                        if ep.n_points[t] >= min_points:
+                            clouds.append(ep.points[ep.point_touch <= t])
+                            labels.append(label)
+                    continue
                 grid = TouchOccupancyGrid(BoxGrid.from_resolution(*scene.aabb, cfg.resolution))
                 pts = np.zeros((0, 3))
                 for _ in range(int(n_touches)):
@@ -257,11 +273,12 @@ def simulate_touch_clouds(objects: Sequence[str] = HOUSEHOLD_NAMES, *, n_episode
 
 
 def train_stand_in_classifier(objects: Sequence[str] = HOUSEHOLD_NAMES, *, n_episodes: int = 6, n_neighbors: int = 10,
-                              config: EpisodeConfig | None = None, rng=None) -> CloudKNNClassifier:
+                              strategy: str = "random", config: EpisodeConfig | None = None,
+                              rng=None) -> CloudKNNClassifier:
     """:class:`CloudKNNClassifier` fitted on :func:`simulate_touch_clouds` (the chapter's stand-in for xAVTNet)."""
     cfg = config or EpisodeConfig()
     clouds, y = simulate_touch_clouds(objects, n_episodes=n_episodes, n_touches=cfg.max_touches,
-                                      min_points=cfg.min_points, config=cfg, rng=rng)
+                                      min_points=cfg.min_points, strategy=strategy, config=cfg, rng=rng)
     return CloudKNNClassifier(n_neighbors=n_neighbors, n_classes=len(objects)).fit(clouds, y)
 
 

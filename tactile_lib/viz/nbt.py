@@ -47,7 +47,8 @@ def plot_touches_to_reach(ttr, *, paper=None, budget: int | None = None):
         ax.axhline(budget + 1, color="grey", lw=0.8, ls=":", label="never reached (budget + 1)")
     ax.set_xticks(range(len(strategies)), strategies)
     ax.set_ylabel("touches until p(true object) ≥ 0.8")
-    ax.legend(fontsize=8)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
     return fig
 
 
