@@ -4,7 +4,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tactile_lib.experiments.nbt import (CloudKNNClassifier, EpisodeConfig, median_mad_curves, nbt_study,
+from tactile_lib.experiments.nbt import (CloudKNNClassifier, EpisodeConfig, episode_probabilities,
+                                         median_mad_curves, nbt_study,
                                          paired_difference, run_episode, shape_descriptor, simulate_touch_clouds,
                                          strategy_summary, touches_to_reach)
 from tactile_lib.sim.household import build_household_scene
@@ -157,6 +158,10 @@ def test_paired_difference_interval():
     assert m == pytest.approx(9.5) and lo < 9.5 < hi and lo > 0
     with pytest.raises(ValueError, match="paired"):
         paired_difference([1.0], [2.0])
+    med, (lo, hi) = paired_difference(np.zeros(21), np.r_[np.zeros(10), np.full(11, 31.0)], statistic="median", rng=0)
+    assert med == 31.0 and lo <= 31.0 <= hi
+    with pytest.raises(ValueError, match="statistic"):
+        paired_difference(np.zeros(3), np.ones(3), statistic="mode")
 
 
 def test_study_is_tidy_and_reproducible():
@@ -204,3 +209,28 @@ def test_recording_and_figures_of_an_episode(scene, tmp_path, monkeypatch):
         assert isinstance(fig, matplotlib.figure.Figure)
     with pytest.raises(ValueError, match="probabilities"):
         vn.plot_grid_slices(np.zeros((2, 2)), ep.box)
+
+
+def test_one_episode_scored_by_several_classifiers(scene):
+    class Const:
+        def __init__(self, p):
+            self.p = np.asarray(p)
+
+        def __call__(self, cloud):
+            return self.p
+
+    cfg = EpisodeConfig(max_touches=5, n_candidates=20, resolution=0.01, min_points=3)
+    a, b = Const([0.9, 0.1]), Const([0.2, 0.8])
+    ep = run_episode(scene, a, "random", config=cfg, label=1, rng=4)
+    assert np.array_equal(episode_probabilities(ep, a, min_points=3), ep.probabilities, equal_nan=True)
+    f = nbt_study({"a": a, "b": b}, objects=("soda_can", "tape"), n_repetitions=1, config=cfg, rng=3)
+    assert set(f["classifier"]) == {"a", "b"} and len(f) == 2 * 2 * 3 * 5
+    fa, fb = f[f["classifier"] == "a"], f[f["classifier"] == "b"]
+    assert np.array_equal(fa["n_points"].to_numpy(), fb["n_points"].to_numpy())     # the same touches
+    tape = fb[fb["object"] == "tape"]
+    assert np.allclose(tape["p_true"].dropna(), 0.8)
+    with pytest.raises(ValueError, match="several classifiers"):
+        strategy_summary(f)
+    assert len(touches_to_reach(f)) == 2 * 2 * 3
+    with pytest.raises(TypeError, match="callable"):
+        nbt_study({"x": 3}, objects=("tape",), n_repetitions=1, config=cfg)

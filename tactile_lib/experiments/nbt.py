@@ -46,6 +46,7 @@ __all__ = [
     "simulate_touch_clouds",
     "train_stand_in_classifier",
     "run_episode",
+    "episode_probabilities",
     "nbt_study",
     "touches_to_reach",
     "strategy_summary",
@@ -454,30 +455,65 @@ def run_episode(scene, classifier: Callable[[np.ndarray], np.ndarray], strategy:
 
 
 # ------------------------------------------------------------------------------------------ study
-def _study_repetition(*, rng, repetition, objects, classifier, strategies, config):
+def episode_probabilities(episode: Episode, classifier: Callable[[np.ndarray], np.ndarray], *,
+                          min_points: int = 10) -> np.ndarray:
+    """Classify an episode's growing tactile cloud after every touch with another classifier.
+
+    The strategies never look at the classifier, so one episode can be scored by several
+    classifiers afterwards (the same touches, different recognisers).
+
+    Returns
+    -------
+    ndarray of shape (T, n_classes)
+        NaN rows while the cloud has fewer than ``min_points`` points.
+    """
+    if not callable(classifier):
+        raise TypeError(f"classifier must be callable; received {type(classifier).__name__}")
+    rows, width = [], None
+    for t in range(episode.n_touches):
+        if episode.n_points[t] >= min_points:
+            p = np.asarray(classifier(episode.points[episode.point_touch <= t]), dtype=float)
+            if p.ndim != 1 or not np.all(np.isfinite(p)):
+                raise ValueError(f"the classifier must return a finite (n_classes,) vector; received shape {p.shape}")
+            width = p.size
+            rows.append(p)
+        else:
+            rows.append(None)
+    if width is None:
+        width = getattr(classifier, "n_classes_", None) or ((episode.label or 0) + 1)
+    return np.stack([np.full(width, np.nan) if r is None else r for r in rows])
+
+
+def _study_repetition(*, rng, repetition, objects, classifiers, strategies, config):
+    from dataclasses import replace
+
     rows = []
+    silent = replace(config, min_points=10**9)            # touches only; classifiers run afterwards
     for label, name in enumerate(objects):
         g_obj = rng.spawn(1)[0]
         yaw = _yaw(g_obj)
         episode_seed = g_obj.integers(2**63)
         with build_household_scene(name, yaw=yaw) as scene:
             for strategy in strategies:
-                ep = run_episode(scene, classifier, strategy, config=config, label=label,
+                ep = run_episode(scene, _no_classifier, strategy, config=silent, label=label,
                                  rng=np.random.default_rng(episode_seed))
-                conf = ep.confidence()
-                p_true = ep.true_class_probability()
-                pred = np.nanargmax(np.nan_to_num(ep.probabilities, nan=-1.0), axis=1)
-                for t in range(ep.n_touches):
-                    rows.append({"object": name, "label": label, "yaw": yaw, "strategy": strategy, "touch": t + 1,
-                                 "face": ep.faces[t], "contact": bool(ep.excited[t].any()),
-                                 "n_points": int(ep.n_points[t]), "confidence": float(conf[t]),
-                                 "p_true": float(p_true[t]),
-                                 "correct": bool(np.isfinite(conf[t]) and pred[t] == label),
-                                 "entropy": float(ep.entropy[t + 1]), "gain": float(ep.chosen_gain[t])})
+                for clf_name, clf in classifiers.items():
+                    P = episode_probabilities(ep, clf, min_points=config.min_points)
+                    ok = np.all(np.isfinite(P), axis=1)
+                    conf = np.where(ok, np.max(np.nan_to_num(P, nan=-1.0), axis=1), np.nan)
+                    p_true = P[:, label] if label < P.shape[1] else np.full(ep.n_touches, np.nan)
+                    pred = np.argmax(np.nan_to_num(P, nan=-1.0), axis=1)
+                    for t in range(ep.n_touches):
+                        rows.append({"object": name, "label": label, "yaw": yaw, "strategy": strategy,
+                                     "classifier": clf_name, "touch": t + 1, "face": ep.faces[t],
+                                     "contact": bool(ep.excited[t].any()), "n_points": int(ep.n_points[t]),
+                                     "confidence": float(conf[t]), "p_true": float(p_true[t]),
+                                     "correct": bool(ok[t] and pred[t] == label),
+                                     "entropy": float(ep.entropy[t + 1]), "gain": float(ep.chosen_gain[t])})
     return rows
 
 
-def nbt_study(classifier: Callable[[np.ndarray], np.ndarray], *, objects: Sequence[str] = HOUSEHOLD_NAMES,
+def nbt_study(classifier, *, objects: Sequence[str] = HOUSEHOLD_NAMES,
               n_repetitions: int = 3, strategies: Sequence[str] = STRATEGIES, config: EpisodeConfig | None = None,
               rng=None, n_jobs: int = 1, progress: bool = False):
     """Every object × repetitions × strategies, the whole touch budget each (murali-xavtnet Fig. 5(b)).
@@ -485,19 +521,29 @@ def nbt_study(classifier: Callable[[np.ndarray], np.ndarray], *, objects: Sequen
     Each repetition places each object at a new random yaw; the three strategies touch the same
     placement with the same episode seed (so active and random share their initial touches).
 
+    Parameters
+    ----------
+    classifier : callable or dict of name -> callable
+        ``cloud (n, 3) -> probabilities``; with a dict every episode is scored by each classifier
+        (:func:`episode_probabilities`) and the rows carry its name.
+
     Returns
     -------
     pandas.DataFrame
-        One row per (repetition, object, strategy, touch): ``face`` of the touch, ``contact`` (any
-        taxel on the object), ``n_points`` (cloud size), ``confidence`` (top
+        One row per (repetition, object, strategy, classifier, touch): ``face`` of the touch,
+        ``contact`` (any taxel on the object), ``n_points`` (cloud size), ``confidence`` (top
         probability), ``p_true`` (probability of the true object), ``correct`` (top class is the
         object), ``entropy`` (grid, bits), ``gain`` (expected gain of the executed touch, bits).
     """
     cfg = config or EpisodeConfig()
     for s in strategies:
         _planner_for(s, cfg)
+    classifiers = dict(classifier) if isinstance(classifier, dict) else {"classifier": classifier}
+    for k, c in classifiers.items():
+        if not callable(c):
+            raise TypeError(f"classifier {k!r} must be callable: cloud (n, 3) -> probabilities")
     return run_repetitions(_study_repetition, n_repetitions, rng=rng, n_jobs=n_jobs, progress=progress,
-                           desc="next best touch", objects=tuple(objects), classifier=classifier,
+                           desc="next best touch", objects=tuple(objects), classifiers=classifiers,
                            strategies=tuple(strategies), config=cfg)
 
 
@@ -522,7 +568,7 @@ def touches_to_reach(frame, threshold: float = 0.8, column: str = "p_true"):
     f = frame.copy()
     f["_ok"] = f[column].fillna(-1.0) >= threshold
     budget = int(f["touch"].max())
-    keys = ["repetition", "object", "strategy"]
+    keys = ["repetition", "object", "strategy"] + (["classifier"] if "classifier" in f.columns else [])
 
     def first(g):
         hit = g.loc[g["_ok"], "touch"]
@@ -531,6 +577,12 @@ def touches_to_reach(frame, threshold: float = 0.8, column: str = "p_true"):
     out = f.groupby(keys, sort=False).apply(first, include_groups=False).rename("touches").reset_index()
     out["reached"] = out["touches"] <= budget
     return out
+
+
+def _one_classifier(frame) -> None:
+    if "classifier" in frame.columns and frame["classifier"].nunique() > 1:
+        raise ValueError("the frame holds several classifiers; select one, e.g. "
+                         f"frame[frame['classifier'] == {frame['classifier'].iloc[0]!r}]")
 
 
 def _mad(x) -> float:
@@ -543,6 +595,7 @@ def strategy_summary(frame, threshold: float = 0.8, at_touch: int = 10):
     fraction of episodes that reach it, and the accuracy after ``at_touch`` touches."""
     import pandas as pd
 
+    _one_classifier(frame)
     ttr = touches_to_reach(frame, threshold)
     rows = []
     for s, g in ttr.groupby("strategy", sort=False):
@@ -557,6 +610,7 @@ def median_mad_curves(frame, column: str = "p_true", *, from_touch: int = 3):
     """Median and median absolute deviation of ``column`` per strategy and touch (Fig. 5(b); from the third touch).
 
     Touches before the classifier runs count as probability 0."""
+    _one_classifier(frame)
     f = frame[frame["touch"] >= from_touch].copy()
     f[column] = f[column].fillna(0.0)
     g = f.groupby(["strategy", "touch"], sort=False)[column]
@@ -565,17 +619,21 @@ def median_mad_curves(frame, column: str = "p_true", *, from_touch: int = 3):
     return out.reset_index()
 
 
-def paired_difference(values_a, values_b, *, n_boot: int = 2000, rng=None) -> tuple[float, tuple[float, float]]:
-    """Mean of ``b − a`` over paired episodes and its 95 % bootstrap interval.
+def paired_difference(values_a, values_b, *, statistic: str = "mean", n_boot: int = 2000,
+                      rng=None) -> tuple[float, tuple[float, float]]:
+    """Difference ``stat(b) − stat(a)`` over paired episodes and its 95 % bootstrap interval.
 
     Parameters
     ----------
     values_a, values_b : array of shape (n,)
         The same episodes (repetition × object) under two strategies.
+    statistic : {"mean", "median"}
+        ``"mean"``: the mean paired difference; ``"median"``: the difference of the medians (robust to
+        censored values such as touches counted as budget + 1). Pairs are resampled together.
 
     Returns
     -------
-    mean, (low, high)
+    difference, (low, high)
     """
     a = np.asarray(values_a, dtype=float)
     b = np.asarray(values_b, dtype=float)
@@ -583,8 +641,14 @@ def paired_difference(values_a, values_b, *, n_boot: int = 2000, rng=None) -> tu
         raise ValueError(f"values_a and values_b must be paired 1-D arrays of >= 2 episodes; received {a.shape}, {b.shape}")
     if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
         raise ValueError("values must be finite")
-    d = b - a
+    if statistic not in ("mean", "median"):
+        raise ValueError(f"statistic must be 'mean' or 'median'; received {statistic!r}")
     g = check_rng(rng)
-    idx = g.integers(0, d.size, size=(int(n_boot), d.size))
-    boots = d[idx].mean(axis=1)
-    return float(d.mean()), (float(np.quantile(boots, 0.025)), float(np.quantile(boots, 0.975)))
+    idx = g.integers(0, a.size, size=(int(n_boot), a.size))
+    if statistic == "mean":
+        d = b - a
+        est, boots = d.mean(), d[idx].mean(axis=1)
+    else:
+        est = np.median(b) - np.median(a)
+        boots = np.median(b[idx], axis=1) - np.median(a[idx], axis=1)
+    return float(est), (float(np.quantile(boots, 0.025)), float(np.quantile(boots, 0.975)))

@@ -900,9 +900,11 @@ def expected_information_gain(grid: TouchOccupancyGrid, origins, directions, ray
         return np.zeros(c)
     dh_hit, dh_miss = grid.entropy_drops()
     n = grid.grid.n_cells
-    sentinel = np.int64(2 * n + 2)
+    itype = np.int32 if 2 * n + 2 < 2**31 else np.int64
+    sentinel = itype(2 * n + 2)
     # key = 2·cell + (miss); sorting puts a cell's hit before its misses, so the group's first entry decides
-    key = np.where(is_hit, 2 * cells, np.where(is_miss, 2 * cells + 1, sentinel)).reshape(c, k * S)
+    c2 = (2 * cells).astype(itype)
+    key = np.where(is_hit, c2, np.where(is_miss, c2 + 1, sentinel)).reshape(c, k * S)
     key.sort(axis=1)
     cell_of = key >> 1
     first = np.ones_like(key, dtype=bool)
@@ -1019,8 +1021,8 @@ class _PlannerBase:
         depth = np.abs(candidates.normals) @ ext
         return self.standoff + depth
 
-    def _plan(self, grid, candidates, index, gains) -> TouchPlan:
-        origins, dirs = taxel_rays(candidates, self.layout, standoff=self.standoff)
+    def _plan(self, grid, candidates, index, gains, rays=None) -> TouchPlan:
+        origins, dirs = taxel_rays(candidates, self.layout, standoff=self.standoff) if rays is None else rays
         L = self.ray_lengths(grid.grid.lo, grid.grid.hi, candidates)
         return TouchPlan(candidates, gains, int(index), origins[index], dirs[index], float(L[index]))
 
@@ -1049,7 +1051,7 @@ class NextBestTouchPlanner(_PlannerBase):
         origins, dirs = taxel_rays(cand, self.layout, standoff=self.standoff)
         gains = expected_information_gain(grid, origins, dirs, self.ray_lengths(grid.grid.lo, grid.grid.hi, cand),
                                           contact_tolerance=self.contact_tolerance)
-        return self._plan(grid, cand, select_next_best_touch(gains), gains)
+        return self._plan(grid, cand, select_next_best_touch(gains), gains, rays=(origins, dirs))
 
 
 @dataclass(frozen=True)
