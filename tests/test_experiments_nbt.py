@@ -1,16 +1,31 @@
 """Chapter 09's scenarios: episodes on the household objects, the stand-in classifier, study summaries."""
 
+import itertools
+
 import numpy as np
 import pandas as pd
 import pytest
 
-from tactile_lib.experiments.nbt import (CloudKNNClassifier, EpisodeConfig, episode_probabilities,
-                                         median_mad_curves, nbt_study,
-                                         paired_difference, run_episode, shape_descriptor, simulate_touch_clouds,
-                                         strategy_summary, touches_to_reach)
+from tactile_lib.experiments.nbt import (
+    CloudKNNClassifier,
+    EpisodeConfig,
+    episode_probabilities,
+    median_mad_curves,
+    nbt_study,
+    paired_difference,
+    run_episode,
+    shape_descriptor,
+    simulate_touch_clouds,
+    strategy_summary,
+    touches_to_reach,
+)
 from tactile_lib.sim.household import build_household_scene
 from tactile_lib.sim.touch import guarded_touch
-from tactile_lib.visuotactile.nbt import NextBestTouchPlanner, TouchOccupancyGrid, BoxGrid
+from tactile_lib.visuotactile.nbt import (
+    BoxGrid,
+    NextBestTouchPlanner,
+    TouchOccupancyGrid,
+)
 
 SMALL = EpisodeConfig(max_touches=6, n_candidates=40, resolution=0.01)
 
@@ -126,7 +141,7 @@ def test_simulated_training_clouds_grow_per_touch():
     c2, y2 = simulate_touch_clouds(("soda_can",), n_episodes=1, n_touches=6, strategy="uniform",
                                    config=EpisodeConfig(n_candidates=20, resolution=0.01), rng=0)
     assert len(c2) == y2.size > 0 and all(c.shape[0] >= 10 for c in c2)
-    assert all(b.shape[0] >= a.shape[0] for a, b in zip(c2, c2[1:]))      # one growing cloud
+    assert all(b.shape[0] >= a.shape[0] for a, b in itertools.pairwise(c2))      # one growing cloud
     with pytest.raises(ValueError, match="strategy"):
         simulate_touch_clouds(("soda_can",), strategy="greedy")
 

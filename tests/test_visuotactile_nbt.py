@@ -3,12 +3,26 @@
 import numpy as np
 import pytest
 
-from tactile_lib.visuotactile.nbt import (FACE_NAMES, BoxGrid, NextBestTouchPlanner, OccupancyConfig,
-                                          RandomTouchPlanner, TaxelLayout, TouchCandidates, TouchOccupancyGrid,
-                                          UniformTouchPlanner, cell_entropy, expected_information_gain,
-                                          expected_information_gain_naive, logit, sample_touch_candidates,
-                                          select_next_best_touch, taxel_rays, traverse_rays, traverse_rays_naive,
-                                          uniform_touch_candidates)
+from tactile_lib.visuotactile.nbt import (
+    FACE_NAMES,
+    BoxGrid,
+    NextBestTouchPlanner,
+    OccupancyConfig,
+    RandomTouchPlanner,
+    TaxelLayout,
+    TouchCandidates,
+    TouchOccupancyGrid,
+    UniformTouchPlanner,
+    cell_entropy,
+    expected_information_gain,
+    expected_information_gain_naive,
+    sample_touch_candidates,
+    select_next_best_touch,
+    taxel_rays,
+    traverse_rays,
+    traverse_rays_naive,
+    uniform_touch_candidates,
+)
 
 LO, HI = (0.0, -0.02, 0.01), (0.06, 0.03, 0.09)
 

@@ -14,11 +14,18 @@ import time
 
 import numpy as np
 
+from ..visuotactile.nbt import (
+    BoxGrid,
+    NextBestTouchPlanner,
+    TouchOccupancyGrid,
+    expected_information_gain,
+    expected_information_gain_naive,
+    sample_touch_candidates,
+    taxel_rays,
+)
 from . import BenchResult, timeit
-from ..visuotactile.nbt import (BoxGrid, NextBestTouchPlanner, TouchOccupancyGrid, expected_information_gain,
-                                expected_information_gain_naive, sample_touch_candidates, taxel_rays)
 
-__all__ = ["benchmarks", "gain_problem", "gain_times", "episode_time"]
+__all__ = ["benchmarks", "episode_time", "gain_problem", "gain_times"]
 
 
 def gain_problem(n_candidates: int = 200, cells: int = 32, seed: int = 0):

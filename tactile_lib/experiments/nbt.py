@@ -33,25 +33,32 @@ import numpy as np
 from ..runtime import check_rng
 from ..sim.household import HOUSEHOLD_NAMES, build_household_scene
 from ..sim.touch import TaxelArrayConfig, guarded_touch
-from ..visuotactile.nbt import (BoxGrid, NextBestTouchPlanner, RandomTouchPlanner, TaxelLayout, TouchOccupancyGrid,
-                                TouchPlan, UniformTouchPlanner)
+from ..visuotactile.nbt import (
+    BoxGrid,
+    NextBestTouchPlanner,
+    RandomTouchPlanner,
+    TaxelLayout,
+    TouchOccupancyGrid,
+    TouchPlan,
+    UniformTouchPlanner,
+)
 from . import run_repetitions
 
 __all__ = [
     "STRATEGIES",
-    "EpisodeConfig",
-    "Episode",
-    "shape_descriptor",
     "CloudKNNClassifier",
-    "simulate_touch_clouds",
-    "train_stand_in_classifier",
-    "run_episode",
+    "Episode",
+    "EpisodeConfig",
     "episode_probabilities",
-    "nbt_study",
-    "touches_to_reach",
-    "strategy_summary",
     "median_mad_curves",
+    "nbt_study",
     "paired_difference",
+    "run_episode",
+    "shape_descriptor",
+    "simulate_touch_clouds",
+    "strategy_summary",
+    "touches_to_reach",
+    "train_stand_in_classifier",
 ]
 
 STRATEGIES = ("active", "random", "uniform")
@@ -179,7 +186,7 @@ class CloudKNNClassifier:
         self.n_neighbors = n_neighbors
         self.n_classes = n_classes
 
-    def fit(self, clouds: Sequence[np.ndarray], y) -> "CloudKNNClassifier":
+    def fit(self, clouds: Sequence[np.ndarray], y) -> CloudKNNClassifier:
         y = np.asarray(y)
         if len(clouds) != y.shape[0] or y.ndim != 1 or y.size == 0:
             raise ValueError(f"clouds and y must be non-empty and of the same length; received {len(clouds)} and {y.shape}")
@@ -359,7 +366,7 @@ class Episode:
 
 
 def _planner_for(strategy: str, cfg: EpisodeConfig):
-    kw = dict(layout=cfg.layout, standoff=cfg.standoff)
+    kw = {"layout": cfg.layout, "standoff": cfg.standoff}
     if strategy == "active":
         return NextBestTouchPlanner(n_candidates=cfg.n_candidates, **kw)
     if strategy == "random":

@@ -1,6 +1,7 @@
 """Graders for notebook 09's exercises (next best touch by expected information gain, murali-xavtnet §II-D)."""
 
-from ..exercises import numeric_grader as _close, register_exercise
+from ..exercises import numeric_grader as _close
+from ..exercises import register_exercise
 
 register_exercise(
     "09.1",

@@ -49,27 +49,27 @@ import numpy as np
 from ..runtime import check_rng
 
 __all__ = [
-    "OccupancyConfig",
-    "TaxelLayout",
-    "BoxGrid",
-    "RayCells",
-    "traverse_rays",
-    "traverse_rays_naive",
-    "logit",
-    "cell_entropy",
-    "TouchOccupancyGrid",
     "FACE_NAMES",
+    "BoxGrid",
+    "NextBestTouchPlanner",
+    "OccupancyConfig",
+    "RandomTouchPlanner",
+    "RayCells",
+    "TaxelLayout",
     "TouchCandidates",
-    "sample_touch_candidates",
-    "uniform_touch_candidates",
-    "taxel_rays",
+    "TouchOccupancyGrid",
+    "TouchPlan",
+    "UniformTouchPlanner",
+    "cell_entropy",
     "expected_information_gain",
     "expected_information_gain_naive",
+    "logit",
+    "sample_touch_candidates",
     "select_next_best_touch",
-    "TouchPlan",
-    "NextBestTouchPlanner",
-    "RandomTouchPlanner",
-    "UniformTouchPlanner",
+    "taxel_rays",
+    "traverse_rays",
+    "traverse_rays_naive",
+    "uniform_touch_candidates",
 ]
 
 #: Faces of the bounding box by id: outward normals +x, −x, +y, −y, +z. The bottom (−z) is never touched.
@@ -215,7 +215,7 @@ class BoxGrid:
         object.__setattr__(self, "shape", tuple(int(n) for n in shape))
 
     @classmethod
-    def from_resolution(cls, lo, hi, resolution: float) -> "BoxGrid":
+    def from_resolution(cls, lo, hi, resolution: float) -> BoxGrid:
         """The box cut into cells of about ``resolution`` m (at least one per axis; the box is kept exactly)."""
         lo, hi = _vec3("lo", lo), _vec3("hi", hi)
         if not isinstance(resolution, (int, float, np.floating)) or not np.isfinite(resolution) or resolution <= 0:
@@ -527,7 +527,7 @@ class TouchOccupancyGrid:
         self.log_odds = np.full(self.grid.shape, float(logit(self.config.prior)))
         self.n_touches = 0
 
-    def copy(self) -> "TouchOccupancyGrid":
+    def copy(self) -> TouchOccupancyGrid:
         g = TouchOccupancyGrid(self.grid, self.config)
         g.log_odds = self.log_odds.copy()
         g.n_touches = self.n_touches
@@ -670,7 +670,7 @@ class TouchCandidates:
     def __len__(self) -> int:
         return int(self.centres.shape[0])
 
-    def subset(self, index) -> "TouchCandidates":
+    def subset(self, index) -> TouchCandidates:
         index = np.atleast_1d(np.asarray(index))
         return TouchCandidates(self.centres[index], self.faces[index], self.normals[index], self.u[index], self.v[index])
 
@@ -829,7 +829,7 @@ def _check_candidate_rays(origins, directions, ray_length):
         raise ValueError(f"origins must have shape (n_candidates, n_taxels, 3), m; received shape {o.shape}")
     if not np.all(np.isfinite(o)):
         raise ValueError("origins must be finite; a candidate pose contains NaN or inf")
-    c, k = o.shape[:2]
+    c = o.shape[0]
     d = np.asarray(directions, dtype=float)
     if d.shape == (c, 3):
         d = np.broadcast_to(d[:, None, :], o.shape)

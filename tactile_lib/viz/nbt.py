@@ -5,8 +5,13 @@ from __future__ import annotations
 import matplotlib.figure
 import numpy as np
 
-__all__ = ["STRATEGY_COLORS", "plot_confidence_curves", "plot_touches_to_reach", "plot_grid_slices",
-           "plot_episode"]
+__all__ = [
+    "STRATEGY_COLORS",
+    "plot_confidence_curves",
+    "plot_episode",
+    "plot_grid_slices",
+    "plot_touches_to_reach",
+]
 
 STRATEGY_COLORS = {"active": "tab:red", "random": "tab:blue", "uniform": "tab:green"}
 
