@@ -82,8 +82,13 @@ def test_vectorised_traversal_equals_the_per_ray_loop():
     rng = np.random.default_rng(4)
     o = rng.uniform(np.array(LO) - 0.03, np.array(HI) + 0.03, size=(200, 3))
     d = rng.normal(size=(200, 3))
+    axis = rng.integers(3, size=80)                       # 80 rays along a grid axis (the planner's touches)
+    d[:80] = 0.0
+    d[np.arange(80), axis] = rng.choice([-1.0, 1.0], size=80)
+    o[:40] = np.array(LO) + np.array([3, 2, 5]) * BoxGrid(LO, HI, (16, 12, 20)).cell_size   # on cell walls
     L = rng.uniform(0.01, 0.2, 200)
     rc = traverse_rays(grid, o, d, L)
+    assert sum(rc.cells_of(r).size > 0 for r in range(80)) > 20
     for r in range(200):
         ref = traverse_rays_naive(grid, o[r], d[r], L[r])
         assert rc.cells_of(r).tolist() == [c for c, _, _ in ref]
