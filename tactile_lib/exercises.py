@@ -3,43 +3,265 @@
 A grader is a function ``answer -> (correct: bool, feedback: str)``. ``check(id, None)`` says the
 exercise is not attempted yet (so an untouched notebook still runs top to bottom under nbval);
 a wrong answer gets the grader's feedback, never the solution. Lecturers can collect scores with
-:func:`grade`.
+:func:`grade`, or build an nbgrader course from the same registry (:mod:`tactile_lib.course`).
+
+Three kinds of exercise
+-----------------------
+``"answer"``
+    A value the student computes with the library (a number, a label), checked by its grader.
+    :func:`numeric_grader` carries its expected value, which becomes the exercise's reference
+    ``solution`` automatically; other graders attach one with ``register_exercise(...,
+    solution=...)`` or :func:`attach_solution`.
+``"code"``
+    A function the student writes (:func:`register_code_exercise`): the answer is the function;
+    it is compared with a reference implementation on public and hidden argument cases.
+``"open"``
+    A question answered in prose and graded by hand (:func:`register_open_question`); ``check``
+    only acknowledges a non-empty answer, and :func:`grade` leaves it out of the automatic score.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass
+import ast
+import inspect
+import textwrap
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-__all__ = ["Exercise", "register_exercise", "numeric_grader", "check", "grade", "exercises"]
+__all__ = [
+    "Exercise",
+    "KINDS",
+    "register_exercise",
+    "register_code_exercise",
+    "register_open_question",
+    "attach_solution",
+    "numeric_grader",
+    "check",
+    "assert_correct",
+    "grade",
+    "exercises",
+    "chapter_exercises",
+    "reference_source",
+]
+
+#: the exercise kinds (see the module docstring)
+KINDS = ("answer", "code", "open")
 
 
 @dataclass(frozen=True)
 class Exercise:
-    """A registered exercise: id (e.g. ``"00.1"``), points, the question, and its grader."""
+    """A registered exercise.
+
+    Attributes
+    ----------
+    id : str
+        ``"NN.k"``: chapter ``NN``, exercise ``k``.
+    points : int
+        Points it is worth.
+    question : str
+        The question as the student reads it (Markdown).
+    grader : callable
+        ``answer -> (correct, feedback)``.
+    kind : str
+        ``"answer"``, ``"code"`` or ``"open"``.
+    solution : object
+        The reference answer: the value (``"answer"``), the reference function (``"code"``) or a
+        model answer for the marker (``"open"``); ``None`` when none is known.
+    name : str, optional
+        ``"code"``: the name of the function the student defines.
+    cases, hidden_cases : tuple of tuples
+        ``"code"``: positional-argument tuples the function is tested on; the hidden ones are
+        never shown in feedback (and are stripped from an nbgrader student release).
+    rtol, atol : float
+        ``"code"``: tolerances of the comparison with the reference (``numpy.allclose``).
+    """
 
     id: str
     points: int
     question: str
     grader: Callable[[object], tuple[bool, str]]
+    kind: str = "answer"
+    solution: object = None
+    name: str | None = None
+    cases: tuple = field(default=())
+    hidden_cases: tuple = field(default=())
+    rtol: float = 1e-6
+    atol: float = 1e-9
 
 
 _EXERCISES: dict[str, Exercise] = {}
 
 
-def register_exercise(id: str, question: str, grader: Callable[[object], tuple[bool, str]], *, points: int = 1) -> Exercise:
-    """Register (or replace) exercise ``id``."""
+def _check_common(id, points) -> None:
     if not isinstance(id, str) or not id:
         raise ValueError(f"id must be a non-empty string; received {id!r}")
+    if isinstance(points, bool) or not isinstance(points, int) or points < 0:
+        raise ValueError(f"points must be a non-negative int; received {points!r}")
+
+
+def register_exercise(id: str, question: str, grader: Callable[[object], tuple[bool, str]], *, points: int = 1,
+                      solution: object = None) -> Exercise:
+    """Register (or replace) exercise ``id`` of kind ``"answer"``.
+
+    ``solution`` is the reference answer; when omitted, a grader made by :func:`numeric_grader`
+    supplies its expected value.
+    """
+    _check_common(id, points)
     if not callable(grader):
         raise TypeError("grader must be callable: answer -> (correct, feedback)")
-    if not isinstance(points, int) or points < 0:
-        raise ValueError(f"points must be a non-negative int; received {points!r}")
-    ex = Exercise(id, points, question, grader)
+    if solution is None:
+        solution = getattr(grader, "expected", None)
+    ex = Exercise(id, points, question, grader, kind="answer", solution=solution)
     _EXERCISES[id] = ex
     return ex
+
+
+def attach_solution(id: str, solution: object) -> Exercise:
+    """Attach the reference answer to an already registered exercise (for graders that carry none).
+
+    The solution must pass the exercise's own grader.
+    """
+    ex = _get(id)
+    if solution is None:
+        raise ValueError("solution must not be None")
+    ok, feedback = ex.grader(solution)
+    if not ok:
+        raise ValueError(f"the solution {solution!r} fails exercise {id}'s grader: {feedback}")
+    ex = replace(ex, solution=solution)
+    _EXERCISES[id] = ex
+    return ex
+
+
+def _allclose(got, want, rtol: float, atol: float) -> bool:
+    try:
+        g = np.asarray(got, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    w = np.asarray(want, dtype=float)
+    if g.shape != w.shape or not np.all(np.isfinite(g)):
+        return False
+    return bool(np.allclose(g, w, rtol=rtol, atol=atol))
+
+
+def _code_grader(name, reference, cases, hidden, rtol, atol):
+    def grader(answer):
+        if not callable(answer):
+            return False, f"give the function {name} itself (not its result)."
+        for k, args in enumerate(cases + hidden):
+            where = f"{name}{_show_args(args)}" if k < len(cases) else "a hidden test case"
+            want = reference(*args)
+            try:
+                got = answer(*args)
+            except Exception as exc:  # the student's code: any error is a wrong answer
+                return False, f"{where} raised {type(exc).__name__}: {exc}"
+            if not _allclose(got, want, rtol, atol):
+                if k < len(cases):
+                    return False, f"{where} returned {_short(got)}; expected {_short(want)}."
+                return False, f"{name} gives a wrong value on {where}."
+        return True, f"passes {len(cases) + len(hidden)} test cases."
+
+    return grader
+
+
+def _short(x) -> str:
+    return np.array2string(np.asarray(x), precision=6, threshold=8) if np.ndim(x) else repr(x)
+
+
+def _show_args(args) -> str:
+    return "(" + ", ".join(_short(a) for a in args) + ")"
+
+
+def _check_cases(name: str, cases) -> tuple:
+    if isinstance(cases, (str, bytes)) or not isinstance(cases, Sequence):
+        raise TypeError(f"{name} must be a sequence of argument tuples; received {type(cases).__name__}")
+    out = []
+    for c in cases:
+        if not isinstance(c, tuple):
+            raise TypeError(f"each of {name} must be a tuple of positional arguments; received {c!r}")
+        out.append(c)
+    return tuple(out)
+
+
+def register_code_exercise(id: str, question: str, reference: Callable, *, cases, hidden_cases=(),
+                           points: int = 2, name: str | None = None, rtol: float = 1e-6,
+                           atol: float = 1e-9) -> Exercise:
+    """Register a code exercise: the student writes a function, compared with ``reference``.
+
+    Parameters
+    ----------
+    reference : callable
+        A module-level function, the reference implementation. Its source is the nbgrader
+        solution, so it must be self-contained: ``numpy`` is available as ``np``; anything else is
+        imported inside its body. A docstring, if any, stays visible to the student.
+    cases, hidden_cases : sequence of tuples
+        Positional arguments the answer is called with (numbers, lists, numpy arrays). Outputs are
+        compared with ``reference``'s by ``numpy.allclose(rtol, atol)`` with equal shapes.
+        ``hidden_cases`` are never printed; at least one case in all.
+    name : str, optional
+        The function name the student defines; default ``reference.__name__`` without leading
+        underscores and a ``_reference`` suffix.
+    """
+    _check_common(id, points)
+    if not callable(reference) or not hasattr(reference, "__name__"):
+        raise TypeError("reference must be a function")
+    cases = _check_cases("cases", cases)
+    hidden = _check_cases("hidden_cases", hidden_cases)
+    if not cases and not hidden:
+        raise ValueError("a code exercise needs at least one test case")
+    if name is None:
+        name = reference.__name__.lstrip("_").removesuffix("_reference")
+    if not name.isidentifier():
+        raise ValueError(f"name must be a Python identifier; received {name!r}")
+    if not (rtol >= 0 and atol >= 0):
+        raise ValueError(f"rtol and atol must be >= 0; received {rtol}, {atol}")
+    grader = _code_grader(name, reference, cases, hidden, rtol, atol)
+    ex = Exercise(id, points, question, grader, kind="code", solution=reference, name=name, cases=cases,
+                  hidden_cases=hidden, rtol=rtol, atol=atol)
+    _EXERCISES[id] = ex
+    return ex
+
+
+def _open_grader(answer):
+    if not isinstance(answer, str) or not answer.strip():
+        return False, "write your answer as a non-empty string."
+    return True, "answer recorded; open questions are graded by hand."
+
+
+def register_open_question(id: str, question: str, *, model_answer: str, points: int = 2) -> Exercise:
+    """Register an open question, graded by hand; ``model_answer`` is what the marker reads."""
+    _check_common(id, points)
+    if not isinstance(model_answer, str) or not model_answer.strip():
+        raise ValueError("model_answer must be a non-empty string")
+    ex = Exercise(id, points, question, _open_grader, kind="open", solution=model_answer)
+    _EXERCISES[id] = ex
+    return ex
+
+
+def reference_source(ex: Exercise) -> tuple[str, str]:
+    """A code exercise's reference as ``(head, body)`` source, renamed to the student's name.
+
+    ``head`` is the ``def`` line(s) and the docstring (what the student sees); ``body`` the
+    implementation, indented as in the function.
+    """
+    if ex.kind != "code":
+        raise ValueError(f"exercise {ex.id} is of kind {ex.kind!r}, not 'code'")
+    src = textwrap.dedent(inspect.getsource(ex.solution))
+    fn = ast.parse(src).body[0]
+    if not isinstance(fn, ast.FunctionDef) or fn.decorator_list:
+        raise ValueError(f"the reference of {ex.id} must be a plain function")
+    lines = src.splitlines()
+    first = fn.body[0]
+    has_doc = isinstance(first, ast.Expr) and isinstance(getattr(first, "value", None), ast.Constant) and \
+        isinstance(first.value.value, str)
+    if has_doc and len(fn.body) == 1:
+        raise ValueError(f"the reference of {ex.id} has no body besides its docstring")
+    start = (fn.body[1] if has_doc else first).lineno - 1
+    head = "\n".join(lines[:start])
+    head = head.replace(f"def {fn.name}(", f"def {ex.name}(", 1)
+    body = "\n".join(lines[start:fn.end_lineno])
+    return head, body
 
 
 def numeric_grader(expected: float, tol: float, hint: str) -> Callable[[object], tuple[bool, str]]:
@@ -62,6 +284,8 @@ def numeric_grader(expected: float, tol: float, hint: str) -> Callable[[object],
         ok = abs(value - expected) <= tol
         return ok, "" if ok else hint
 
+    grader.expected = expected  # the reference answer (register_exercise's default solution)
+    grader.tol = float(tol)
     return grader
 
 
@@ -70,35 +294,77 @@ def exercises() -> list[Exercise]:
     return list(_EXERCISES.values())
 
 
+def chapter_exercises(chapter: str) -> list[Exercise]:
+    """The registered exercises of chapter ``chapter`` (``"03"``: ids ``03.*``), ordered by number."""
+    def key(ex):
+        k = ex.id.split(".", 1)[1]
+        return (0, int(k), "") if k.isdigit() else (1, 0, k)
+
+    return sorted((ex for ex in _EXERCISES.values() if ex.id.split(".", 1)[0] == chapter and "." in ex.id), key=key)
+
+
+def _get(id: str) -> Exercise:
+    try:
+        return _EXERCISES[id]
+    except KeyError:
+        raise KeyError(f"no exercise {id!r}; registered: {', '.join(_EXERCISES) or '(none)'}") from None
+
+
+def _points(n: int) -> str:
+    return f"{n} point{'s' if n != 1 else ''}"
+
+
+def _attempt(ex: Exercise, answer) -> tuple[bool, str]:
+    try:
+        return ex.grader(answer)
+    except (TypeError, ValueError) as exc:
+        return False, f"could not grade this answer: {exc}"
+
+
 def check(id: str, answer) -> str:
     """Grade ``answer`` for exercise ``id`` and return a one-line verdict.
 
-    ``None`` means not attempted: the verdict says so, and nothing fails.
+    ``None`` means not attempted: the verdict says so, and nothing fails. For a code exercise the
+    answer is the function; for an open question a string, acknowledged but graded by hand.
     """
-    try:
-        ex = _EXERCISES[id]
-    except KeyError:
-        raise KeyError(f"no exercise {id!r}; registered: {', '.join(_EXERCISES) or '(none)'}") from None
+    ex = _get(id)
     if answer is None:
-        return f"Exercise {id}: not attempted yet ({ex.points} point{'s' if ex.points != 1 else ''})."
-    try:
-        ok, feedback = ex.grader(answer)
-    except (TypeError, ValueError) as exc:
-        ok, feedback = False, f"could not grade this answer: {exc}"
+        return f"Exercise {id}: not attempted yet ({_points(ex.points)})."
+    ok, feedback = _attempt(ex, answer)
+    if ex.kind == "open":
+        verdict = "recorded" if ok else "not yet"
+        return f"Exercise {id}: {verdict}. {feedback}".strip()
     verdict = "correct" if ok else "not yet"
     return f"Exercise {id}: {verdict}. {feedback}".strip()
 
 
+def assert_correct(id: str, answer) -> None:
+    """Raise ``AssertionError`` (with the grader's feedback) unless ``answer`` is correct.
+
+    The autograded test cells of an nbgrader course (:mod:`tactile_lib.course`) call this.
+    """
+    ex = _get(id)
+    if ex.kind == "open":
+        raise ValueError(f"exercise {id} is an open question, graded by hand")
+    if answer is None:
+        raise AssertionError(f"Exercise {id}: not attempted yet.")
+    ok, feedback = _attempt(ex, answer)
+    if not ok:
+        raise AssertionError(f"Exercise {id}: not yet. {feedback}".strip())
+
+
 def grade(answers: dict[str, object]) -> tuple[int, int]:
-    """(points scored, points available) for a dict of ``{exercise id: answer}``."""
+    """(points scored, points available) for a dict of ``{exercise id: answer}``.
+
+    Open questions are graded by hand and counted in neither number.
+    """
     scored = total = 0
     for ex in exercises():
+        if ex.kind == "open":
+            continue
         total += ex.points
         ans = answers.get(ex.id)
         if ans is not None:
-            try:
-                ok, _ = ex.grader(ans)
-            except (TypeError, ValueError):
-                ok = False
+            ok, _ = _attempt(ex, ans)
             scored += ex.points if ok else 0
     return scored, total
