@@ -2,7 +2,7 @@
 
 Subcommands
 -----------
-run [NOTEBOOK ...] [--scale default|paper]
+run [NOTEBOOK ...] [--scale default|paper] [--dask ADDRESS]
     Execute the notebooks in order (all by default) headless with nbclient; executed copies go to
     ``.executed/`` (git-ignored), recordings to ``recordings/``. Stops at the first failing
     notebook with its error and exit status 1. Prints the scoreboard of registered claims.
@@ -17,6 +17,10 @@ check
 refresh NOTEBOOK ...
     (authors) Execute notebooks and write them back with outputs kept only in the
     ``# NBVAL_CHECK_OUTPUT`` cells, the committed form.
+course build DIR [CHAPTER ...]
+    (lecturers) Write an nbgrader course directory from the chapters (``tactile_lib.course``).
+replay STEM
+    Open ``recordings/<STEM>.rrd`` in the rerun desktop viewer.
 """
 
 from __future__ import annotations
@@ -49,6 +53,8 @@ def _cmd_run(args) -> int:
     if not notebooks:
         print("tactile-workbook run: no notebooks found in notebooks/", file=sys.stderr)
         return 2
+    if args.dask:  # the notebooks' kernels inherit it: run_repetitions sends its repetitions there
+        os.environ["TACTILE_DASK_SCHEDULER"] = args.dask
     claims = []
     for nb in notebooks:
         print(f"▶ {nb.stem} (scale {args.scale}) …", flush=True)
@@ -127,6 +133,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("notebooks", nargs="*", help="notebook names or numbers (default: all, in order)")
     run.add_argument("--scale", choices=SCALES, default=os.environ.get("TACTILE_SCALE") or "default")
     run.add_argument("--timeout", type=int, default=1800, help="per-cell timeout, s")
+    run.add_argument("--dask", metavar="ADDRESS", help="run every run_repetitions on this Dask scheduler (tcp://host:8786)")
     run.set_defaults(func=_cmd_run)
     bench = sub.add_parser("bench", help="print the benchmark ratio table")
     bench.add_argument("chapters", nargs="*", help="substring of a chapter label, e.g. 02")
@@ -140,6 +147,8 @@ def build_parser() -> argparse.ArgumentParser:
     ref.add_argument("notebooks", nargs="+")
     ref.set_defaults(func=_cmd_refresh)
     sub.add_parser("check", help="check the notebook output policy").set_defaults(func=_cmd_check)
+    importlib.import_module("tactile_lib.course").register_cli(sub)            # course build DIR
+    importlib.import_module("tactile_lib.recording.review").register_cli(sub)  # replay STEM
     return parser
 
 

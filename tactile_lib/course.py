@@ -357,3 +357,13 @@ def main(directory: str | Path, chapters=None) -> int:
           f"  nbgrader autograde <name>               # grades submitted/<student>/<name>/\n"
           f"  nbgrader generate_feedback <name>")
     return 0 if build.assignments else 1
+
+
+def register_cli(subparsers) -> None:
+    """Add ``course build DIR [CHAPTER ...]`` to the ``tactile-workbook`` parser."""
+    p = subparsers.add_parser("course", help="(lecturers) build an nbgrader course from the chapters")
+    actions = p.add_subparsers(dest="course_action", required=True)
+    b = actions.add_parser("build", help="write an nbgrader course directory (nbgrader_config.py, source/)")
+    b.add_argument("directory", help="the course folder to write")
+    b.add_argument("chapters", nargs="*", help="chapter numbers or notebook stems (default: all with exercises)")
+    b.set_defaults(func=lambda args: main(args.directory, args.chapters))

@@ -3,8 +3,9 @@
 The build itself needs only nbformat and runs everywhere. The nbgrader checks need nbgrader (in
 environment.lock, dev extra) and are skipped, saying so, where it is not installed:
 
-* every chapter: ``nbgrader generate_assignment`` succeeds and the release holds no reference
-  answer (no solution region, no hidden test, none of the reference answers' source lines);
+* every chapter: ``nbgrader generate_assignment`` succeeds (nbgrader's API in this process, one
+  start-up for all chapters) and the release holds no reference answer (no solution region, no
+  hidden test, none of the reference answers' source lines);
 * chapter 00 (the fast one): ``nbgrader autograde`` gives full marks on the autograded cells to
   the release with the reference answers filled in and zero to the untouched release, without an
   error;
@@ -168,12 +169,25 @@ def _solution_lines(source_nb: Path) -> list[str]:
     return out
 
 
+def _generate_all(root: Path, names, monkeypatch) -> dict:
+    """``nbgrader generate_assignment NAME`` for every name, in this process (nbgrader's own API, the
+    code the command runs, with the course's nbgrader_config.py): one start-up instead of one per chapter."""
+    from nbgrader.apps import NbGraderAPI
+    from nbgrader.coursedir import CourseDirectory
+    from traitlets.config.loader import PyFileConfigLoader
+
+    monkeypatch.setenv("PATH", str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", ""))
+    config = PyFileConfigLoader("nbgrader_config.py", path=str(root)).load_config()
+    api = NbGraderAPI(coursedir=CourseDirectory(root=str(root), config=config), config=config)
+    return {name: api.generate_assignment(name, force=True) for name in names}
+
+
 @needs_nbgrader
-def test_generate_assignment_for_every_chapter_releases_no_answer(built):
+def test_generate_assignment_for_every_chapter_releases_no_answer(built, monkeypatch):
     root = built.directory
-    for stem in built.assignments:
-        res = _nbgrader(root, "generate_assignment", stem, "--force")
-        assert res.returncode == 0, res.stdout + res.stderr
+    results = _generate_all(root, list(built.assignments), monkeypatch)
+    for stem, res in results.items():
+        assert res["success"], f"{stem}: {res.get('error')} {res.get('log')}"
         release = root / "release" / stem / f"{stem}.ipynb"
         text = release.read_text()
         for marker in ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS"):

@@ -341,3 +341,5 @@ def read_entity_paths(path: str | Path) -> set[str]:
         raise FileNotFoundError(f"no recording at {path}")
     store = RrdReader(str(path)).store()
     return {str(p) for p in store.schema().entity_paths()}
+
+from .review import show, summary  # noqa: E402,F401  (review: inline viewer and the table of a recording)

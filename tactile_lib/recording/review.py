@@ -1,0 +1,162 @@
+"""Reviewing recordings: inline in JupyterLab, in the desktop viewer, or as a table.
+
+* :func:`show` opens ``recordings/<stem>.rrd`` in a notebook cell with rerun-notebook (the same
+  version as rerun-sdk), on the layout (blueprint) stored in the file by the chapter's
+  ``start_recording(stem, blueprint=...)``. It needs a live notebook front end: the chapters' replay
+  cells are tagged ``skip-execution`` and start with ``# NBVAL_SKIP``, so neither nbval, the
+  ``run`` command, nbgrader nor CI ever executes them.
+* :func:`replay` (``tactile-workbook replay STEM``) starts the desktop viewer on the file.
+* :func:`summary` reads a recording back as a table — one row per entity with its components,
+  timelines, row count and time range — for the tests and for a student checking what was logged.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+from . import APPLICATION_ID, recording_id_for
+from ..runtime import recordings_dir
+
+__all__ = ["recording_path", "summary", "show", "replay", "register_cli"]
+
+
+def recording_path(stem_or_path: str | Path) -> Path:
+    """The ``.rrd`` file of a notebook stem (``recordings/<stem>.rrd``) or an explicit path.
+
+    Raises
+    ------
+    FileNotFoundError
+        Naming the path looked for and how to make the recording.
+    """
+    if isinstance(stem_or_path, Path) or str(stem_or_path).endswith(".rrd") or "/" in str(stem_or_path):
+        path = Path(stem_or_path)
+    elif isinstance(stem_or_path, str) and stem_or_path:
+        path = recordings_dir() / f"{stem_or_path}.rrd"
+    else:
+        raise ValueError(f"stem_or_path must be a notebook stem or a .rrd path; received {stem_or_path!r}")
+    if not path.is_file():
+        raise FileNotFoundError(
+            f"no recording at {path}: run the notebook first (tactile-workbook run {path.stem}) with "
+            "TACTILE_RERUN unset")
+    return path
+
+
+def summary(stem_or_path: str | Path):
+    """A recording read back as a table of its entities.
+
+    Parameters
+    ----------
+    stem_or_path : str or Path
+        A notebook stem (``"02_pretouch_exploration"``, looked up in ``recordings/``) or a path.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per entity path, sorted, with columns ``entity`` (str), ``components`` (sorted
+        ``Archetype:component`` names), ``timelines`` (sorted; ``log_time`` left out), ``rows``
+        (int, logged rows over all chunks), ``static`` (True if anything was logged static),
+        ``step_min``/``step_max`` (the ``step`` sequence range, ``<NA>`` if none) and
+        ``sim_time_min``/``sim_time_max`` (seconds, NaN if none).
+    """
+    import numpy as np
+    import pandas as pd
+    import pyarrow as pa
+    import pyarrow.compute as pc
+    from rerun.chunk import RrdReader
+
+    path = recording_path(stem_or_path)
+    acc: dict[str, dict] = {}
+    for chunk in RrdReader(str(path)).store().stream():
+        entity = str(chunk.entity_path)
+        row = acc.setdefault(entity, {"components": set(), "timelines": set(), "rows": 0, "static": False,
+                                      "step": [], "sim_time": []})
+        row["rows"] += int(chunk.num_rows)
+        row["static"] |= bool(chunk.is_static)
+        row["timelines"].update(t for t in chunk.timeline_names if t != "log_time")
+        batch = chunk.to_record_batch()
+        row["components"].update(n for n in batch.schema.names if ":" in n)
+        for tl in ("step", "sim_time"):
+            if tl in batch.schema.names and chunk.num_rows:
+                col = batch.column(tl)
+                if pa.types.is_duration(col.type) or pa.types.is_timestamp(col.type):
+                    col = col.cast(pa.int64())                      # nanoseconds
+                lo, hi = pc.min(col).as_py(), pc.max(col).as_py()
+                if lo is not None:
+                    row[tl] += [lo, hi]
+
+    def seconds(v):
+        return float(v) * 1e-9                                     # sim_time is a duration in ns
+
+    records = []
+    for entity in sorted(acc):
+        r = acc[entity]
+        records.append({
+            "entity": entity,
+            "components": sorted(r["components"]),
+            "timelines": sorted(r["timelines"]),
+            "rows": r["rows"],
+            "static": r["static"],
+            "step_min": min(r["step"]) if r["step"] else pd.NA,
+            "step_max": max(r["step"]) if r["step"] else pd.NA,
+            "sim_time_min": min(seconds(v) for v in r["sim_time"]) if r["sim_time"] else np.nan,
+            "sim_time_max": max(seconds(v) for v in r["sim_time"]) if r["sim_time"] else np.nan,
+        })
+    frame = pd.DataFrame(records, columns=["entity", "components", "timelines", "rows", "static", "step_min",
+                                           "step_max", "sim_time_min", "sim_time_max"])
+    frame["step_min"] = frame["step_min"].astype("Int64")
+    frame["step_max"] = frame["step_max"].astype("Int64")
+    return frame
+
+
+def show(stem_or_path: str | Path, *, width: int | str = "auto", height: int | str = 600):
+    """Open a recording inline in a notebook cell (rerun-notebook); returns the viewer widget.
+
+    The file is streamed to the widget as it is, with the blueprint the chapter stored in it.
+    Only for a live JupyterLab/Notebook session: the chapters' replay cells are skipped under
+    nbval, ``tactile-workbook run``, nbgrader and CI (tag ``skip-execution``, ``# NBVAL_SKIP``).
+
+    Parameters
+    ----------
+    stem_or_path : str or Path
+        A notebook stem or a ``.rrd`` path (see :func:`recording_path`).
+    width, height : int or "auto"
+        Size of the viewer in pixels.
+    """
+    path = recording_path(stem_or_path)
+    try:
+        from rerun.notebook import Viewer
+    except ImportError as exc:  # rerun-notebook is in environment.lock
+        raise ImportError("the inline viewer needs rerun-notebook==0.41.0 (pip install -r environment.lock)") from exc
+    viewer = Viewer(width=width, height=height, use_global_recording=False)
+    inner = getattr(viewer, "_viewer", None)
+    if inner is not None and hasattr(inner, "send_rrd"):
+        # rerun-notebook 0.41: the widget takes .rrd bytes, so the stored blueprint comes along
+        inner.send_rrd(path.read_bytes())
+    else:  # a later rerun-notebook: re-send the chunks through a recording stream (no stored layout)
+        import rerun as rr
+        from rerun.chunk import RrdReader
+
+        stream = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id_for(path.stem), send_properties=False)
+        viewer.add_recording(stream)
+        rr.send_chunks(RrdReader(str(path)).store(), recording=stream)
+        stream.flush()
+    return viewer
+
+
+def replay(stem_or_path: str | Path) -> int:
+    """``tactile-workbook replay STEM``: open the recording in the rerun desktop viewer; exit status."""
+    try:
+        path = recording_path(stem_or_path)
+    except (FileNotFoundError, ValueError) as exc:
+        print(f"tactile-workbook replay: {exc}", file=sys.stderr)
+        return 2
+    return subprocess.call([sys.executable, "-m", "rerun_cli", str(path)])
+
+
+def register_cli(subparsers) -> None:
+    """Add the ``replay STEM`` subcommand to the ``tactile-workbook`` parser."""
+    p = subparsers.add_parser("replay", help="open a notebook's recording in the rerun desktop viewer")
+    p.add_argument("stem", help="notebook stem (e.g. 02_pretouch_exploration) or a .rrd path")
+    p.set_defaults(func=lambda args: replay(args.stem))
