@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -110,10 +111,12 @@ def summary(stem_or_path: str | Path):
     return frame
 
 
-def show(stem_or_path: str | Path, *, width: int | str = "auto", height: int | str = 600):
+def show(stem_or_path: str | Path, *, width: int | str = 960, height: int | str = 600):
     """Open a recording inline in a notebook cell (rerun-notebook); returns the viewer widget.
 
-    The file is streamed to the widget as it is, with the blueprint the chapter stored in it.
+    The file is streamed to the widget as it is, with the blueprint the chapter stored in it. The
+    viewer's code (about 70 MB of Wasm, compressed) is sent inline through the kernel unless
+    ``RERUN_NOTEBOOK_ASSET`` says otherwise (set before the first call: rerun reads it on import).
     Only for a live JupyterLab/Notebook session: the chapters' replay cells are skipped under
     nbval, ``tactile-workbook run``, nbgrader and CI (tag ``skip-execution``, ``# NBVAL_SKIP``).
 
@@ -125,6 +128,9 @@ def show(stem_or_path: str | Path, *, width: int | str = "auto", height: int | s
         Size of the viewer in pixels.
     """
     path = recording_path(stem_or_path)
+    # The widget's JS and Wasm come inline through the kernel by default (works offline and on a
+    # remote JupyterHub); RERUN_NOTEBOOK_ASSET=<url> or serve-local picks rerun's other options.
+    os.environ.setdefault("RERUN_NOTEBOOK_ASSET", "inline")
     try:
         from rerun.notebook import Viewer
     except ImportError as exc:  # rerun-notebook is in environment.lock

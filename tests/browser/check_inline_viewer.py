@@ -1,0 +1,193 @@
+"""Opt-in browser check of the inline viewer (not collected by pytest; needs Chromium).
+
+Headless Chromium opens JupyterLab served by ``tactile-workbook lab``, runs chapter 00's replay
+cell (``show("00_start_here")``) and saves a screenshot of the notebook with the viewer::
+
+    apt-get install chromium                                   # the distribution's package
+    python tests/browser/check_inline_viewer.py --out /tmp/inline_viewer.png
+
+Steps: execute chapter 00 (``tactile-workbook run 00``) so that its recording exists, in a
+temporary recordings folder; start ``tactile-workbook lab`` with a temporary Jupyter config
+(fixed port and token, no browser, the app exposed to the page's JavaScript); drive Chromium
+through the DevTools protocol: open the notebook, select the replay cell, run it, wait for the
+viewer's canvas, screenshot. Exit status 0 when the viewer's ``<canvas>`` appeared in the cell's
+output, 1 otherwise (the screenshot is written either way).
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+STEM = "00_start_here"
+
+
+def _wait_http(url: str, timeout: float) -> None:
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        try:
+            urllib.request.urlopen(url, timeout=2)
+            return
+        except Exception:
+            time.sleep(0.5)
+    raise TimeoutError(f"{url} did not answer within {timeout} s")
+
+
+class DevTools:
+    """A minimal Chrome DevTools Protocol client over one page's websocket."""
+
+    def __init__(self, port: int):
+        import websocket
+
+        pages = json.loads(urllib.request.urlopen(f"http://127.0.0.1:{port}/json", timeout=5).read())
+        page = next(p for p in pages if p.get("type") == "page")
+        self.ws = websocket.create_connection(page["webSocketDebuggerUrl"], timeout=120,
+                                              suppress_origin=True)
+        self.n = 0
+
+    def call(self, method: str, **params):
+        self.n += 1
+        self.ws.send(json.dumps({"id": self.n, "method": method, "params": params}))
+        while True:
+            msg = json.loads(self.ws.recv())
+            if msg.get("id") == self.n:
+                if "error" in msg:
+                    raise RuntimeError(f"{method}: {msg['error']}")
+                return msg.get("result", {})
+
+    def js(self, expression: str, timeout: float = 60):
+        res = self.call("Runtime.evaluate", expression=expression, awaitPromise=True, returnByValue=True,
+                        timeout=int(timeout * 1000))
+        if "exceptionDetails" in res:
+            raise RuntimeError(f"JS error: {res['exceptionDetails']}")
+        return res.get("result", {}).get("value")
+
+    def wait_for(self, expression: str, timeout: float, every: float = 1.0):
+        t0 = time.time()
+        while time.time() - t0 < timeout:
+            try:
+                value = self.js(expression)
+            except RuntimeError:
+                value = None
+            if value:
+                return value
+            time.sleep(every)
+        return None
+
+
+JS_OPEN = """
+(async () => {
+  const app = window.jupyterapp;
+  await app.started; await app.restored;
+  await app.commands.execute('docmanager:open', {path: '%s.ipynb', factory: 'Notebook'});
+  return true;
+})()
+"""
+JS_RUN_REPLAY = """
+(async () => {
+  const app = window.jupyterapp;
+  const panel = app.shell.currentWidget;
+  await panel.context.ready; await panel.sessionContext.ready;
+  const cells = panel.content.widgets;
+  const idx = cells.findIndex(c => c.model.sharedModel.getSource().includes('show("%s")'));
+  if (idx < 0) return -1;
+  panel.content.activeCellIndex = idx;
+  await app.commands.execute('notebook:run-cell');
+  cells[idx].node.scrollIntoView({block: 'start'});
+  return idx;
+})()
+"""
+JS_CANVAS = """
+(() => {
+  const panel = window.jupyterapp.shell.currentWidget;
+  const cell = panel.content.activeCell;
+  const c = cell && cell.node.querySelector('.jp-OutputArea canvas');
+  if (!c) return null;
+  cell.node.scrollIntoView({block: 'start'});
+  return [c.width, c.height];
+})()
+"""
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", default="inline_viewer.png", help="screenshot path (PNG)")
+    ap.add_argument("--port", type=int, default=8917)
+    ap.add_argument("--chromium", default=shutil.which("chromium") or shutil.which("chromium-browser"))
+    ap.add_argument("--wait", type=float, default=180, help="seconds to wait for the viewer's canvas")
+    ap.add_argument("--settle", type=float, default=45, help="seconds to let it load and draw before the shot")
+    args = ap.parse_args(argv)
+    if not args.chromium:
+        print("no chromium on PATH: apt-get install chromium", file=sys.stderr)
+        return 2
+    tmp = Path(tempfile.mkdtemp(prefix="tactile-browser-"))
+    token = "tactile-browser-check"
+    env = dict(os.environ, TACTILE_RECORDINGS=str(tmp / "recordings"), TACTILE_CLAIMS_FILE=str(tmp / "claims.json"),
+               JUPYTER_CONFIG_DIR=str(tmp / "jupyter"), PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    env.pop("CI", None)
+    (tmp / "jupyter").mkdir()
+    (tmp / "jupyter" / "jupyter_server_config.py").write_text(
+        f"c.ServerApp.port = {args.port}\nc.ServerApp.open_browser = False\nc.ServerApp.ip = '127.0.0.1'\n"
+        f"c.IdentityProvider.token = {token!r}\nc.LabApp.expose_app_in_browser = True\n")
+    procs = []
+    try:
+        print("executing chapter 00 for its recording …", flush=True)
+        subprocess.run([sys.executable, "-m", "tactile_lib.cli", "run", STEM], cwd=ROOT, env=env, check=True,
+                       stdout=subprocess.DEVNULL)
+        assert (tmp / "recordings" / f"{STEM}.rrd").exists()
+        lab = subprocess.Popen([sys.executable, "-m", "tactile_lib.cli", "lab"], cwd=ROOT, env=env,
+                               stdout=open(tmp / "lab.log", "w"), stderr=subprocess.STDOUT, start_new_session=True)
+        procs.append(lab)
+        base = f"http://127.0.0.1:{args.port}"
+        _wait_http(f"{base}/api/status?token={token}", 120)
+        chrome = subprocess.Popen([args.chromium, "--headless=new", "--no-sandbox", "--disable-gpu-sandbox",
+                                   "--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--window-size=1400,1100",
+                                   "--remote-debugging-port=9333", f"--user-data-dir={tmp / 'chrome'}",
+                                   f"{base}/lab?token={token}"],
+                                  stdout=open(tmp / "chrome.log", "w"), stderr=subprocess.STDOUT, start_new_session=True)
+        procs.append(chrome)
+        _wait_http("http://127.0.0.1:9333/json/version", 60)
+        dt = DevTools(9333)
+        if not dt.wait_for("!!(window.jupyterapp)", 120):
+            raise RuntimeError("JupyterLab did not load (window.jupyterapp missing)")
+        dt.js(JS_OPEN % STEM, timeout=120)
+        idx = None
+        t0 = time.time()
+        while time.time() - t0 < 120:
+            try:
+                idx = dt.js(JS_RUN_REPLAY % STEM, timeout=120)
+                break
+            except RuntimeError:
+                time.sleep(2)
+        print("replay cell index:", idx, flush=True)
+        size = dt.wait_for(JS_CANVAS.replace("return [c.width, c.height]",
+                                             "return c.width > 300 ? [c.width, c.height] : null"), args.wait, every=2)
+        time.sleep(args.settle if size else 0)            # the viewer loads the file and draws (software GL)
+        dt.js(JS_CANVAS)                                  # scroll the viewer into view again
+        shot = dt.call("Page.captureScreenshot", format="png")
+        Path(args.out).write_bytes(base64.b64decode(shot["data"]))
+        print(f"viewer canvas: {size}; screenshot: {args.out}")
+        return 0 if size else 1
+    finally:
+        for p in reversed(procs):
+            try:
+                os.killpg(p.pid, signal.SIGTERM)
+                p.wait(timeout=20)
+            except Exception:
+                pass
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
