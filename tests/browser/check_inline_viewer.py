@@ -55,12 +55,15 @@ class DevTools:
         self.ws = websocket.create_connection(page["webSocketDebuggerUrl"], timeout=120,
                                               suppress_origin=True)
         self.n = 0
+        self.events: list[dict] = []
 
     def call(self, method: str, **params):
         self.n += 1
         self.ws.send(json.dumps({"id": self.n, "method": method, "params": params}))
         while True:
             msg = json.loads(self.ws.recv())
+            if "method" in msg:
+                self.events.append(msg)
             if msg.get("id") == self.n:
                 if "error" in msg:
                     raise RuntimeError(f"{method}: {msg['error']}")
@@ -119,6 +122,31 @@ JS_CANVAS = """
 })()
 """
 
+JS_DEBUG = """
+(() => {
+  const cell = window.jupyterapp.shell.currentWidget.content.activeCell;
+  const out = [];
+  cell.node.querySelectorAll('.jp-OutputArea-output, .jp-OutputArea-output *').forEach(e => {
+    const r = e.getBoundingClientRect();
+    if (!['TD', 'TR', 'TH', 'TBODY', 'THEAD', 'TABLE'].includes(e.tagName) && out.length < 40)
+      out.push(`${e.tagName}.${e.className}: ${Math.round(r.width)}x${Math.round(r.height)}`);
+  });
+  return out.join('\\n');
+})()
+"""
+
+JS_KERNEL = """
+(async () => {
+  const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+  const code = "v = Out[1]._viewer; print(v._ready, len(v._event_queue), v._width, v._height)";
+  let text = '';
+  const future = kernel.requestExecute({code});
+  future.onIOPub = msg => { if (msg.content.text) text += msg.content.text; if (msg.content.ename) text += msg.content.ename + msg.content.evalue; };
+  await future.done;
+  return text;
+})()
+"""
+
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -126,6 +154,7 @@ def main(argv=None) -> int:
     ap.add_argument("--port", type=int, default=8917)
     ap.add_argument("--chromium", default=shutil.which("chromium") or shutil.which("chromium-browser"))
     ap.add_argument("--wait", type=float, default=180, help="seconds to wait for the viewer's canvas")
+    ap.add_argument("--debug", action="store_true", help="print the output's layout and the page's console")
     ap.add_argument("--settle", type=float, default=45, help="seconds to let it load and draw before the shot")
     args = ap.parse_args(argv)
     if not args.chromium:
@@ -159,6 +188,8 @@ def main(argv=None) -> int:
         procs.append(chrome)
         _wait_http("http://127.0.0.1:9333/json/version", 60)
         dt = DevTools(9333)
+        dt.call("Runtime.enable")
+        dt.call("Log.enable")
         if not dt.wait_for("!!(window.jupyterapp)", 120):
             raise RuntimeError("JupyterLab did not load (window.jupyterapp missing)")
         dt.js(JS_OPEN % STEM, timeout=120)
@@ -178,6 +209,12 @@ def main(argv=None) -> int:
         shot = dt.call("Page.captureScreenshot", format="png")
         Path(args.out).write_bytes(base64.b64decode(shot["data"]))
         print(f"viewer canvas: {size}; screenshot: {args.out}")
+        if args.debug:
+            print(dt.js(JS_DEBUG))
+            print("kernel:", dt.js(JS_KERNEL, timeout=60))
+            for ev in dt.events:
+                if ev["method"] in ("Runtime.consoleAPICalled", "Runtime.exceptionThrown", "Log.entryAdded"):
+                    print(json.dumps(ev["params"])[:400])
         return 0 if size else 1
     finally:
         for p in reversed(procs):
