@@ -6,7 +6,8 @@ cell (``show("00_start_here")``) and saves a screenshot of the notebook with the
     apt-get install chromium                                   # the distribution's package
     python tests/browser/check_inline_viewer.py --out /tmp/inline_viewer.png
 
-Steps: execute chapter 00 (``tactile-workbook run 00``) so that its recording exists, in a
+The committed notebook is left as it was (JupyterLab's autosave is off, and the file is restored
+at the end). Steps: execute chapter 00 (``tactile-workbook run 00``) so that its recording exists, in a
 temporary recordings folder; start ``tactile-workbook lab`` with a temporary Jupyter config
 (fixed port and token, no browser, the app exposed to the page's JavaScript); drive Chromium
 through the DevTools protocol: open the notebook, select the replay cell, run it, wait for the
@@ -165,6 +166,13 @@ def main(argv=None) -> int:
     env = dict(os.environ, TACTILE_RECORDINGS=str(tmp / "recordings"), TACTILE_CLAIMS_FILE=str(tmp / "claims.json"),
                JUPYTER_CONFIG_DIR=str(tmp / "jupyter"), PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
     env.pop("CI", None)
+    # JupyterLab must not autosave the committed notebook with the outputs of the replay cell
+    settings = tmp / "lab-settings" / "@jupyterlab" / "docmanager-extension"
+    settings.mkdir(parents=True)
+    (settings / "plugin.jupyterlab-settings").write_text(json.dumps({"autosave": False}))
+    env["JUPYTERLAB_SETTINGS_DIR"] = str(tmp / "lab-settings")
+    notebook = ROOT / "notebooks" / f"{STEM}.ipynb"
+    committed = notebook.read_bytes()                  # restored below, whatever happens
     (tmp / "jupyter").mkdir()
     (tmp / "jupyter" / "jupyter_server_config.py").write_text(
         f"c.ServerApp.port = {args.port}\nc.ServerApp.open_browser = False\nc.ServerApp.ip = '127.0.0.1'\n"
@@ -217,6 +225,8 @@ def main(argv=None) -> int:
                     print(json.dumps(ev["params"])[:400])
         return 0 if size else 1
     finally:
+        if notebook.read_bytes() != committed:
+            notebook.write_bytes(committed)
         for p in reversed(procs):
             try:
                 os.killpg(p.pid, signal.SIGTERM)
