@@ -1,0 +1,391 @@
+"""Chapter 05's scenarios: active tactile transfer learning on the ``kaboli_attl`` dataset (kaboli-attl §5).
+
+* :func:`load_attl_data` — the 28 objects' features (21 prior + 7 new), names, the §5.5 unrelated
+  prior sets; a labelled synthetic stand-in when the dataset is missing;
+* :func:`prepare_split` — one repetition's data: a hold-out split of the new objects' trials,
+  thermal PCA (10-D, §3.2.3) fitted on the prior objects' trials only, and the prior knowledge;
+* :func:`transfer_curves` — one repetition of Fig. 6/7/8/12: ATTL, ATL and uniform learning
+  curves from the same split and the same initial samples (one per new object and property);
+  usable with :func:`tactile_lib.experiments.run_repetitions`. The prior group is drawn per
+  repetition (``n_priors`` of the candidates), given explicitly (§5.5) or the new objects are
+  drawn too (Fig. 8);
+* :func:`property_confusion` — Figs. 9–11: per-property SVM confusion of all objects
+  (10 training and 10 test trials each);
+* :func:`make_synthetic_priors`, :func:`prior_selection_scaling` — Eq. 2 against the number of
+  prior objects (10²–10⁴, beyond the paper) with and without a k-d-tree shortlist.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..runtime import check_rng, spawn_rngs
+
+__all__ = ["AttlData", "load_attl_data", "PreparedSplit", "prepare_split", "transfer_curves", "METHODS",
+           "property_confusion", "make_synthetic_priors", "prior_selection_scaling", "paired_gain"]
+
+#: method name -> (learner, strategy); ATTL uses the prior knowledge, the others do not.
+METHODS: dict[str, str] = {"ATTL": "competence", "ATL": "competence", "uniform": "uniform"}
+
+PROPERTIES: tuple[str, ...] = ("stiffness", "texture", "thermal")
+
+# Prior models fitted on identical observations are identical (the fit is deterministic), so a
+# prior group met again (Fig. 6: five runs per group; the single-property conditions) reuses them.
+# Keyed by the observations' bytes; bounded; a pure function cache, no effect on any result.
+_PRIOR_MODEL_CACHE: dict = {}
+_CACHE_SIZE = 64
+
+
+@dataclass(frozen=True)
+class AttlData:
+    """The chapter-05 objects.
+
+    Attributes
+    ----------
+    features : dict property -> ndarray (28, n_trials, d); thermal raw (100-D, reduce with PCA)
+    names : tuple of str (28,)
+    is_prior : ndarray of bool (28,), the 21 prior objects of Fig. 4(a)
+    unrelated : dict property or ``"all_properties"`` -> ndarray of int, the §5.5 prior sets
+    source : ``"dataset kaboli_attl"`` or ``"synthetic stand-in"``
+    """
+
+    features: dict
+    names: tuple
+    is_prior: np.ndarray
+    unrelated: dict
+    source: str
+
+    @property
+    def prior_indices(self) -> np.ndarray:
+        return np.flatnonzero(self.is_prior)
+
+    @property
+    def new_indices(self) -> np.ndarray:
+        return np.flatnonzero(~self.is_prior)
+
+
+def _standin(rng) -> AttlData:
+    """28 Gaussian objects with the dataset's shapes (for a clone without the dataset)."""
+    rng = check_rng(rng)
+    dims = {"stiffness": 1, "texture": 12, "thermal": 100}
+    feats = {}
+    for k, d in dims.items():
+        centres = rng.normal(0.0, 1.0, (28, 1, d))
+        feats[k] = centres + rng.normal(0.0, 0.35, (28, 20, d))
+    is_prior = np.arange(28) < 21
+    unrelated = {k: np.array([0, 1, 2, 8, 12]) for k in (*dims, "all_properties")}
+    return AttlData(feats, tuple(f"object_{i + 1}" for i in range(28)), is_prior, unrelated, "synthetic stand-in")
+
+
+def load_attl_data(name: str = "kaboli_attl", *, allow_standin: bool = True, rng=2026) -> AttlData:
+    """Load the chapter-01 dataset ``name`` (or a synthetic stand-in when it is missing)."""
+    from ..datasets import DatasetError, load_dataset
+
+    try:
+        ds = load_dataset(name)
+    except DatasetError:
+        if not allow_standin:
+            raise
+        return _standin(rng)
+    feats = {k: np.asarray(ds[f"X_{k}"], float) for k in PROPERTIES}
+    unrelated = {k[len("unrelated_"):]: np.asarray(ds[k], dtype=np.int64) for k in ds.arrays if k.startswith("unrelated_")}
+    return AttlData(feats, tuple(str(n) for n in np.asarray(ds["object_names"]).tolist()),
+                    np.asarray(ds["is_prior"], bool), unrelated, f"dataset {name}")
+
+
+@dataclass
+class PreparedSplit:
+    """One repetition's data (see :func:`prepare_split`).
+
+    Attributes
+    ----------
+    prior_idx, new_idx : ndarray of int, object indices into the dataset
+    features : dict property -> ndarray (n_objects, n_trials, d'), thermal reduced to 10-D
+    prior : fitted :class:`~tactile_lib.transfer.attl.PriorKnowledge` on the prior objects
+    X0, y0 : the initial samples of the new objects (one per object and property), labels 0..n_new-1
+    pool : ndarray (n_new, n_pool), trial indices the robot may still collect
+    Xtest : dict property -> ndarray (n_new * n_test, d'); ytest : ndarray
+    gp_params : dict property -> dict (thermal: no re-standardisation after the PCA, as chapter 03)
+    """
+
+    prior_idx: np.ndarray
+    new_idx: np.ndarray
+    features: dict
+    prior: object
+    X0: dict
+    y0: dict
+    pool: np.ndarray
+    Xtest: dict
+    ytest: np.ndarray
+    gp_params: dict = field(default_factory=dict)
+
+
+def prepare_split(features, prior_idx, new_idx, *, properties: Sequence[str] = PROPERTIES, n_test: int = 10,
+                  rng=None) -> PreparedSplit:
+    """Split, reduce and fit the prior knowledge for one repetition.
+
+    The new objects' trials are split into a training pool and ``n_test`` held-out trials per
+    object (:func:`~tactile_lib.active.atlpp.split_trials`); one pool trial per object and
+    property is the initial sample. The thermal feature (if wider than 10) is reduced to 10-D by
+    :class:`~tactile_lib.features.thermal.ThermalPCA` fitted on the *prior* objects' trials (part
+    of the prior knowledge), and its components are not re-standardised by the GPs. The prior
+    knowledge uses all trials of the prior objects (§5.4.1: 20 per action).
+    """
+    from ..active.atlpp import check_feature_dict, split_trials
+    from ..features.thermal import ThermalPCA
+    from ..transfer.attl import PriorKnowledge
+
+    feats = check_feature_dict({k: features[k] for k in properties})
+    prior_idx, new_idx = np.asarray(prior_idx, dtype=np.int64), np.asarray(new_idx, dtype=np.int64)
+    if prior_idx.size < 2 or new_idx.size < 2:
+        raise ValueError(f"need at least two prior and two new objects; received {prior_idx.size} and {new_idx.size}")
+    if np.intersect1d(prior_idx, new_idx).size:
+        raise ValueError("prior_idx and new_idx must be disjoint")
+    rng = check_rng(rng)
+    data, gp_params = {}, {}
+    for k, a in feats.items():
+        if a.shape[2] > 10:
+            pca = ThermalPCA(n_components=10).fit(a[prior_idx].reshape(-1, a.shape[2]))
+            a = pca.transform(a.reshape(-1, a.shape[2])).reshape(a.shape[0], a.shape[1], -1)
+            gp_params[k] = {"standardize": False}
+        data[k] = a
+    n_new, n_trials = new_idx.size, min(a.shape[1] for a in data.values())
+    train, test = split_trials(n_new, n_trials, n_test, rng)
+    first = train[np.arange(n_new), rng.integers(train.shape[1], size=n_new)]
+    pool = np.stack([np.setdiff1d(train[c], [first[c]]) for c in range(n_new)])
+    new = {k: a[new_idx] for k, a in data.items()}
+    X0 = {k: a[np.arange(n_new), first] for k, a in new.items()}
+    y0 = {k: np.arange(n_new) for k in new}
+    Xtest = {k: a[np.arange(n_new)[:, None], test].reshape(-1, a.shape[2]) for k, a in new.items()}
+    prior_feats = {k: a[prior_idx] for k, a in data.items()}
+    models = {}
+    for k, a in prior_feats.items():
+        key = (k, a.shape, hashlib.sha1(np.ascontiguousarray(a).tobytes()).hexdigest(), repr(gp_params.get(k)))
+        if key in _PRIOR_MODEL_CACHE:
+            models[k] = _PRIOR_MODEL_CACHE[key]
+    prior = PriorKnowledge(property_gp_params=gp_params).fit(prior_feats, models=models)
+    for k, a in prior_feats.items():
+        key = (k, a.shape, hashlib.sha1(np.ascontiguousarray(a).tobytes()).hexdigest(), repr(gp_params.get(k)))
+        _PRIOR_MODEL_CACHE[key] = prior.models_[k]
+        while len(_PRIOR_MODEL_CACHE) > _CACHE_SIZE:
+            _PRIOR_MODEL_CACHE.pop(next(iter(_PRIOR_MODEL_CACHE)))
+    return PreparedSplit(prior_idx, new_idx, new, prior, X0, y0, pool, Xtest, np.repeat(np.arange(n_new), n_test),
+                         gp_params)
+
+
+def _learner(method: str, split: PreparedSplit, *, epsilon, threshold, reselect_every, rng):
+    from ..active.atlpp import ATLPP
+    from ..transfer.attl import ATTL
+
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {sorted(METHODS)}; received {method!r}")
+    if method == "ATTL":
+        return ATTL(prior=split.prior, threshold=threshold, strategy="competence", epsilon=epsilon,
+                    reselect_every=reselect_every, property_gp_params=split.gp_params, random_state=rng)
+    return ATLPP(strategy=METHODS[method], epsilon=epsilon, reselect_every=reselect_every,
+                 property_gp_params=split.gp_params, random_state=rng)
+
+
+def transfer_curves(features, *, rng=None, repetition: int = 0, prior_candidates=None, new_idx=None,
+                    n_priors: int | None = 10, prior_idx=None, n_new: int = 7, properties: Sequence[str] = PROPERTIES,
+                    n_steps: int = 60, methods: Sequence[str] = ("ATTL", "ATL", "uniform"), n_test: int = 10,
+                    epsilon: float = 0.1, threshold: float | None = None, reselect_every: int = 10,
+                    condition: str = "", group_seed: int | None = None, runs_per_group: int = 1) -> list[dict]:
+    """One repetition of the Fig. 6 study (and Figs. 7, 8, 12): accuracy vs observations per method.
+
+    Parameters
+    ----------
+    features : dict property -> ndarray (n_objects, n_trials, d), all objects (e.g. ``AttlData.features``)
+    prior_candidates : int array, objects a prior group is drawn from (default: all but the new ones)
+    new_idx : int array, the new objects; ``None`` draws ``n_new`` at random from all objects (Fig. 8)
+    n_priors : int, size of the random prior group drawn from ``prior_candidates`` (Figs. 6–8)
+    prior_idx : int array, an explicit prior group (§5.5); overrides ``n_priors``
+    properties : the properties learned; a test item is classified from all of them (p ∝ Π_s p_s)
+    n_steps : observations collected after the initial one per new object and property
+    methods : subset of ``("ATTL", "ATL", "uniform")``
+    threshold : Eq. 5 threshold (default: :func:`~tactile_lib.transfer.attl.default_threshold`, 2 / n_priors)
+    group_seed, runs_per_group : with a ``group_seed``, repetitions ``r`` with equal
+        ``r // runs_per_group`` share the random prior group (and random new objects), drawn from
+        ``default_rng([group_seed, r // runs_per_group])`` (Fig. 6: 10 groups × 5 runs)
+
+    Returns
+    -------
+    list of dict rows: condition, method, step, n_samples, accuracy, object, property, stopped,
+    n_priors, mean_gamma (ATTL: mean γ over new objects and properties; NaN otherwise),
+    priors (the prior group as a space-separated string)
+    """
+    from ..active.atlpp import TrialOracle
+    n_obj = next(iter(features.values())).shape[0]
+    g_split, g_group, *g_method = spawn_rngs(rng, 2 + len(methods))
+    if group_seed is not None:
+        # runs_per_group consecutive repetitions share one random prior group (Fig. 6: 10 groups x 5 runs)
+        g_group = np.random.default_rng([int(group_seed), int(repetition) // int(runs_per_group)])
+    if new_idx is None:
+        new_idx = np.sort(g_group.choice(n_obj, size=n_new, replace=False))
+    new_idx = np.asarray(new_idx, dtype=np.int64)
+    if prior_idx is None:
+        cand = np.setdiff1d(np.arange(n_obj), new_idx) if prior_candidates is None else np.asarray(prior_candidates)
+        cand = np.setdiff1d(cand, new_idx)
+        if n_priors is None or not 2 <= int(n_priors) <= cand.size:
+            raise ValueError(f"n_priors must be an int in [2, {cand.size}]; received {n_priors!r}")
+        prior_idx = np.sort(g_group.choice(cand, size=int(n_priors), replace=False))
+    split = prepare_split(features, prior_idx, new_idx, properties=properties, n_test=n_test, rng=g_split)
+    props = tuple(properties)
+    n_new = new_idx.size
+    rows = []
+    for method, g in zip(methods, g_method):
+        oracle = TrialOracle(split.features, split.pool, rng=g)
+        learner = _learner(method, split, epsilon=epsilon, threshold=threshold, reselect_every=reselect_every,
+                           rng=g).fit(split.X0, split.y0)
+        logp = {k: np.log(np.maximum(learner.models_[k].predict_proba(split.Xtest[k]), 1e-300)) for k in props}
+
+        def row(step, obj, prop, stopped):
+            total = sum(logp.values())
+            acc = float(np.mean(learner.classes_[np.argmax(total, axis=1)] == split.ytest))
+            gam = (float(np.mean(learner.transfer_state()[1])) if method == "ATTL" else float("nan"))
+            return dict(condition=condition, method=method, step=step, n_samples=n_new * len(props) + step,
+                        accuracy=acc, object=obj, property=prop, stopped=stopped, n_priors=int(split.prior_idx.size),
+                        mean_gamma=gam, priors=" ".join(map(str, split.prior_idx.tolist())))
+
+        rows.append(row(0, None, None, False))
+        stopped = None
+        for step in range(1, n_steps + 1):
+            avail = oracle.available()
+            if not avail.any():
+                break
+            q = learner.query(available=avail)
+            learner.teach(q.object, q.property, oracle.draw(q.object_index, q.property))
+            logp[q.property] = np.log(np.maximum(learner.models_[q.property].predict_proba(split.Xtest[q.property]),
+                                                 1e-300))
+            if stopped is None and learner.should_stop():
+                stopped = step
+            rows.append(row(step, int(q.object), q.property, stopped is not None))
+    return rows
+
+
+def paired_gain(frame, a: str, b: str, *, step: int | None = None, by: str = "method") -> tuple[float, float, float]:
+    """Mean accuracy gain of method ``a`` over ``b`` and its 95 % interval over repetitions.
+
+    Paired per repetition (same split and initial samples); ``step=None`` averages the whole
+    curve (area under it). The interval is mean ± t(0.975, n-1) × sd / sqrt(n) (0-width for n = 1).
+
+    Returns
+    -------
+    (gain, low, high) in accuracy fractions
+    """
+    from scipy import stats
+
+    f = frame if step is None else frame[frame["step"] == step]
+    per = f.groupby(["repetition", by])["accuracy"].mean().unstack(by)
+    if a not in per or b not in per:
+        raise ValueError(f"frame must hold methods {a!r} and {b!r}; has {list(per.columns)}")
+    d = (per[a] - per[b]).to_numpy(float)
+    m = float(d.mean())
+    if d.size < 2:
+        return m, m, m
+    h = float(stats.t.ppf(0.975, d.size - 1) * d.std(ddof=1) / np.sqrt(d.size))
+    return m, m - h, m + h
+
+
+def property_confusion(features, *, n_train: int = 10, n_test: int = 10, rng=None) -> dict[str, np.ndarray]:
+    """Per-property confusion of all objects (kaboli-attl §5.5, Figs. 9–11).
+
+    An RBF SVM (scikit-learn ``SVC``, standardised features) is trained on ``n_train`` random
+    trials of every object and predicts ``n_test`` other trials; the confusion counts are
+    symmetrised and scaled to 0–100 per object pair (0 totally dissimilar, 100 the object's own
+    hit rate when perfectly confused), as the paper "calculated the average confusion between
+    objects and normalized the values between 0 and 100".
+
+    Returns
+    -------
+    dict property -> ndarray (n_objects, n_objects) in [0, 100]; ``confusion[i, j]`` = percentage
+    of test trials of i predicted as j and of j as i, averaged.
+    """
+    from sklearn.pipeline import make_pipeline
+    from sklearn.preprocessing import StandardScaler
+    from sklearn.svm import SVC
+
+    rng = check_rng(rng)
+    out = {}
+    for k, a in features.items():
+        a = np.asarray(a, float)
+        n_obj, n_tr, d = a.shape
+        if n_train + n_test > n_tr:
+            raise ValueError(f"n_train + n_test must be <= {n_tr} trials; received {n_train} + {n_test}")
+        perm = np.stack([rng.permutation(n_tr) for _ in range(n_obj)])
+        tr, te = perm[:, :n_train], perm[:, n_train:n_train + n_test]
+        Xtr = a[np.arange(n_obj)[:, None], tr].reshape(-1, d)
+        Xte = a[np.arange(n_obj)[:, None], te].reshape(-1, d)
+        clf = make_pipeline(StandardScaler(), SVC(kernel="rbf", C=10.0, gamma="scale")).fit(Xtr, np.repeat(np.arange(n_obj), n_train))
+        pred = clf.predict(Xte)
+        C = np.zeros((n_obj, n_obj))
+        np.add.at(C, (np.repeat(np.arange(n_obj), n_test), pred), 1.0)
+        C = 100.0 * C / n_test
+        out[k] = 0.5 * (C + C.T)
+    return out
+
+
+def make_synthetic_priors(n_priors: int, *, n_trials: int = 20, n_features: int = 12, n_new: int = 7,
+                          noise: float = 0.3, rng=None):
+    """Synthetic prior objects for the Eq. 2 scaling study (beyond the paper).
+
+    Object centres ~ N(0, I) in ``n_features`` dimensions, trials ~ centre + N(0, noise² I). The
+    ``n_new`` new objects are fresh trials of randomly chosen prior objects, so the correct
+    prior for each is known.
+
+    Returns
+    -------
+    Z : ndarray (n_priors, n_trials, n_features); X_new : ndarray (n_new, n_features) (one
+    observation each, the one-shot case); source : ndarray of int (n_new,)
+    """
+    rng = check_rng(rng)
+    if isinstance(n_priors, bool) or not isinstance(n_priors, (int, np.integer)) or n_priors < 2:
+        raise ValueError(f"n_priors must be an int >= 2; received {n_priors!r}")
+    centres = rng.normal(size=(int(n_priors), n_features))
+    Z = centres[:, None, :] + noise * rng.normal(size=(int(n_priors), n_trials, n_features))
+    source = rng.choice(int(n_priors), size=n_new, replace=False)
+    X_new = centres[source] + noise * rng.normal(size=(n_new, n_features))
+    return Z, X_new, source
+
+
+def prior_selection_scaling(n_priors: Sequence[int] = (100, 1000, 10000), *, shortlist: int = 50, repeat: int = 3,
+                            n_trials: int = 20, n_features: int = 12, n_new: int = 7, rng=0) -> list[dict]:
+    """Time Eq. 2 (all new objects, all priors) against the number of priors, with and without a shortlist.
+
+    For each size a :class:`~tactile_lib.transfer.attl.PriorBank` is fitted on synthetic priors
+    (:func:`make_synthetic_priors`) and the selection for ``n_new`` one-shot new objects is timed
+    (best of ``repeat``): exhaustively over all priors, and over the ``shortlist`` priors nearest
+    in mean feature (k-d tree). Returns rows: n_priors, seconds_full, seconds_shortlist,
+    fit_seconds, hit_full / hit_shortlist (fraction of new objects whose true source prior is
+    selected), agreement (fraction where both selections agree).
+    """
+    from ..transfer.attl import PriorBank
+
+    rows = []
+    for n, g in zip(n_priors, spawn_rngs(rng, len(n_priors))):
+        Z, X, src = make_synthetic_priors(int(n), n_trials=n_trials, n_features=n_features, n_new=n_new, rng=g)
+        t0 = time.perf_counter()
+        bank = PriorBank(length_scale=1.0).fit(Z)
+        t_fit = time.perf_counter() - t0
+        groups = np.arange(n_new)
+
+        def best(fn):
+            ts = []
+            for _ in range(repeat):
+                t = time.perf_counter()
+                out = fn()
+                ts.append(time.perf_counter() - t)
+            return min(ts), out
+
+        t_full, (sel_full, _) = best(lambda: bank.select(X, groups))
+        k = min(int(shortlist), int(n))
+        t_short, (sel_short, _) = best(lambda: bank.select(X, groups, shortlist=k))
+        rows.append(dict(n_priors=int(n), seconds_full=t_full, seconds_shortlist=t_short, fit_seconds=t_fit,
+                         hit_full=float(np.mean(sel_full == src)), hit_shortlist=float(np.mean(sel_short == src)),
+                         agreement=float(np.mean(sel_full == sel_short)), shortlist=k))
+    return rows

@@ -1,0 +1,837 @@
+"""Active tactile transfer learning (ATTL), kaboli-attl §4 (Algorithm 1, Eq. 2–9).
+
+A robot that has already learned ``N_prior`` objects (their feature observations and one-vs-all
+GP observation models per physical property: the *prior tactile knowledge*) learns ``N_new``
+new objects and answers the three questions of transfer learning for every new object ``i`` and
+property ``s``:
+
+* **from where (Eq. 2)** — the mean prediction of each prior object's model over the new
+  object's observations, ``p̄(o_j | Z_s,i) = 1/N_s,i Σ_v p(o_j | v)``; the prior of largest
+  ``p̄`` is selected (:func:`mean_prior_prediction`, :func:`select_priors`, one matrix product
+  for all priors and all new objects);
+* **how much (Eq. 5)** — ``γ = p̄`` of the selected prior when it exceeds a threshold, else 0
+  (:func:`transfer_gamma`);
+* **how (Eq. 3–4, Eq. 6)** — the new object's binary GP is trained on its own observations *and*
+  the selected prior's, with the cross-domain block of the kernel scaled by γ (a kernel over
+  features and a domain indicator, :func:`hybrid_kernel`, :class:`HybridGPC`); every observation
+  is augmented with all prior models' predictions (:func:`augment_features`).
+
+:class:`ATTL` is the active loop (Eq. 7–9): chapter 03's :class:`~tactile_lib.active.atlpp.ATLPP`
+(competence = mean Shannon entropy of an object's training samples, ε-greedy choice, stopping
+when the uncertainty stalls) with each property's observation model replaced by a
+:class:`TransferModel`; after every observation only the chosen property is re-selected and
+re-transferred. Baselines: ATL (``ATLPP(strategy="competence")``) and uniform
+(``ATLPP(strategy="uniform")``).
+
+Arrays in, arrays out: priors and new objects are feature dicts
+``{property: ndarray (n_objects, n_trials, d)}`` or ``(X, y)`` arrays from any source.
+
+Choices this module makes where the paper is silent (stated, not tuned):
+
+* the γ threshold of Eq. 5 is not given in the paper. Because ``Σ_j p̄_j = 1``, the selected
+  prior's ``p̄`` is never below chance ``1 / N_prior``, so a threshold must exceed chance to ever
+  stop a transfer; the default is twice chance, ``2 / N_prior`` (:data:`DEFAULT_THRESHOLD_FACTOR`):
+  the selected prior must explain the new object's samples at least twice as well as a uniform
+  guess over the priors. (An absolute 0.5 was tried first: normalised one-vs-all GP
+  probabilities over 10–21 priors are flat, the selected ``p̄`` stays around 0.1–0.4, and 0.5
+  never transfers anything; notebook 05 shows all three thresholds.);
+* the transferred prior samples are positives of the new object's binary problem (γ = 1 "regards
+  the two objects as the same"); with γ = 0 they are dropped, which is exactly the plain GP
+  (block-diagonal kernel, the new-domain posterior is independent of them);
+* hyperparameters (amplitude, RBF length scale) maximise the summed Laplace marginal likelihood
+  of the hybrid problems on chapter 03's grid, once the average problem holds
+  ``min_per_class × n_classes`` samples (new + transferred); features are standardised with the
+  *new-domain* training statistics, so γ = 0 reproduces chapter 03's model exactly.
+
+:class:`PriorBank` is a scalable stand-in for the prior models beyond the paper (10⁴ priors):
+one independent GP per prior object (GP regression on ±1 labels, GPML §6.5) evaluated in one
+batched computation, with a k-d-tree shortlist of priors on the objects' mean features.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+from scipy.linalg import cho_solve
+from scipy.special import erf, ndtr
+from sklearn.base import BaseEstimator, ClassifierMixin
+
+from ..active.atlpp import ATLPP, check_feature_dict
+from ..active.gp import (_COEFS, _LAMBDAS, DEFAULT_AMPLITUDE_GRID, DEFAULT_LENGTH_SCALE_FACTORS,
+                         FALLBACK_AMPLITUDE, FALLBACK_LENGTH_FACTOR, OneVsAllGPC, _laplace_modes, _sqdist,
+                         check_features, shannon_entropy)
+
+__all__ = [
+    "DEFAULT_THRESHOLD_FACTOR",
+    "default_threshold",
+    "mean_prior_prediction",
+    "select_priors",
+    "transfer_gamma",
+    "augment_features",
+    "hybrid_kernel",
+    "PriorKnowledge",
+    "HybridGPC",
+    "TransferModel",
+    "ATTL",
+    "PriorBank",
+    "shannon_entropy",
+]
+
+#: Default Eq. 5 threshold in units of chance, ``threshold = DEFAULT_THRESHOLD_FACTOR / N_prior``
+#: (the paper gives no value; see the module doc).
+DEFAULT_THRESHOLD_FACTOR: float = 2.0
+
+
+def default_threshold(n_priors: int) -> float:
+    """The default Eq. 5 threshold for ``n_priors`` prior objects: ``min(2 / n_priors, 0.99)``."""
+    if isinstance(n_priors, bool) or not isinstance(n_priors, (int, np.integer)) or n_priors < 1:
+        raise ValueError(f"n_priors must be a positive int; received {n_priors!r}")
+    return min(DEFAULT_THRESHOLD_FACTOR / int(n_priors), 0.99)
+
+
+# --------------------------------------------------------------------------- Eq. 2 and Eq. 5
+
+def _check_proba(name: str, P) -> np.ndarray:
+    a = np.asarray(P, dtype=float)
+    if a.ndim != 2 or a.shape[0] == 0 or a.shape[1] == 0:
+        raise ValueError(f"{name} must have shape (n_samples, n_priors) with both >= 1; received shape {np.shape(P)}")
+    if not np.all(np.isfinite(a)) or np.any(a < 0) or np.any(a > 1 + 1e-9):
+        raise ValueError(f"{name} must hold finite probabilities in [0, 1]")
+    return a
+
+
+def mean_prior_prediction(prior_proba, groups, n_groups: int | None = None) -> np.ndarray:
+    """Relatedness of every (new object, prior object) pair, kaboli-attl §4.2.1 (inside Eq. 2).
+
+    ``p̄(o_j | Z_i) = 1 / N_i Σ_{v ∈ Z_i} p(o_j | v)`` for all new objects ``i`` and all priors
+    ``j`` at once (one sparse-indicator matrix product).
+
+    Parameters
+    ----------
+    prior_proba : ndarray of shape (n_samples, n_priors)
+        The prior models' predictions ``p(o_j | v)`` for every new observation ``v``.
+    groups : ndarray of int, shape (n_samples,)
+        The new object (0 .. n_groups-1) each observation belongs to.
+    n_groups : int, optional
+        Number of new objects (default ``groups.max() + 1``); every one needs an observation.
+
+    Returns
+    -------
+    ndarray of shape (n_groups, n_priors)
+
+    Raises
+    ------
+    ValueError
+        Mismatched lengths, negative groups, or a new object without any observation.
+    """
+    P = _check_proba("prior_proba", prior_proba)
+    g = np.asarray(groups)
+    if g.ndim != 1 or g.shape[0] != P.shape[0] or not np.issubdtype(g.dtype, np.integer):
+        raise ValueError(f"groups must be an int array of shape ({P.shape[0]},); received {g.dtype} {g.shape}")
+    if np.any(g < 0):
+        raise ValueError("groups must be non-negative object indices")
+    n = int(g.max()) + 1 if n_groups is None else int(n_groups)
+    if np.any(g >= n):
+        raise ValueError(f"groups must be < n_groups={n}; received max {int(g.max())}")
+    counts = np.bincount(g, minlength=n)
+    if np.any(counts == 0):
+        raise ValueError(f"new objects {np.flatnonzero(counts == 0).tolist()} have no observation; "
+                         "Eq. 2 averages over at least one observation of each new object")
+    S = np.zeros((n, P.shape[0]))
+    S[g, np.arange(P.shape[0])] = 1.0 / counts[g]
+    return S @ P
+
+
+def select_priors(mean_prediction) -> tuple[np.ndarray, np.ndarray]:
+    """The most related prior of every new object, kaboli-attl Eq. 2 (first index on ties).
+
+    Parameters
+    ----------
+    mean_prediction : ndarray of shape (n_new, n_priors), from :func:`mean_prior_prediction`
+
+    Returns
+    -------
+    index : ndarray of int (n_new,), the selected prior ``o*_s,i``
+    value : ndarray (n_new,), its ``p̄``
+    """
+    M = _check_proba("mean_prediction", mean_prediction)
+    idx = np.argmax(M, axis=1)
+    return idx, M[np.arange(M.shape[0]), idx]
+
+
+def transfer_gamma(mean_prediction, threshold: float) -> np.ndarray:
+    """How much to transfer, kaboli-attl Eq. 5: ``γ = p̄`` if ``p̄ > threshold`` else 0.
+
+    Parameters
+    ----------
+    mean_prediction : float or ndarray in [0, 1], the selected priors' ``p̄``
+    threshold : float in [0, 1)
+
+    Returns
+    -------
+    ndarray of the same shape, values in {0} ∪ (threshold, 1]
+    """
+    p = np.asarray(mean_prediction, dtype=float)
+    if not np.all(np.isfinite(p)) or np.any(p < 0) or np.any(p > 1 + 1e-9):
+        raise ValueError("mean_prediction must hold finite probabilities in [0, 1]")
+    t = float(threshold)
+    if not 0.0 <= t < 1.0:
+        raise ValueError(f"threshold must lie in [0, 1); received {threshold!r}")
+    return np.where(p > t, np.minimum(p, 1.0), 0.0)
+
+
+def augment_features(X, prior_proba) -> np.ndarray:
+    """Feature augmentation with the prior models' predictions, kaboli-attl Eq. 6.
+
+    ``v' = [v; p(o_1 | v); ...; p(o_Nprior | v)]``.
+
+    Parameters
+    ----------
+    X : ndarray of shape (n, d)
+    prior_proba : ndarray of shape (n, n_priors)
+
+    Returns
+    -------
+    ndarray of shape (n, d + n_priors)
+    """
+    X = check_features("X", X)
+    P = _check_proba("prior_proba", prior_proba)
+    if P.shape[0] != X.shape[0]:
+        raise ValueError(f"prior_proba must have {X.shape[0]} rows (one per row of X); received {P.shape[0]}")
+    return np.hstack([X, P])
+
+
+def hybrid_kernel(X_prior, X_new, gamma: float, *, amplitude: float = 1.0, length_scale: float = 1.0) -> np.ndarray:
+    """The hybrid-GP kernel matrix of kaboli-attl Eq. 4 (RBF base kernel).
+
+    ``K = [[K(Zp, Zp), γ K(Zp, Zn)], [γ K(Zn, Zp), K(Zn, Zn)]]`` — equivalently the kernel
+    ``k((x, a), (x', a')) = amplitude exp(-|x - x'|² / 2ℓ²) · (γ if a ≠ a' else 1)`` over features
+    and a domain indicator ``a`` (prior or new).
+
+    Parameters
+    ----------
+    X_prior : ndarray (n_p, d); X_new : ndarray (n_n, d)
+    gamma : float in [0, 1]
+    amplitude, length_scale : float > 0 (length scale in the features' unit)
+
+    Returns
+    -------
+    ndarray of shape (n_p + n_n, n_p + n_n); positive semi-definite for γ in [0, 1].
+    """
+    Xp = check_features("X_prior", X_prior)
+    Xn = check_features("X_new", X_new, n_features=Xp.shape[1])
+    g = _check_gamma(gamma)
+    X = np.vstack([Xp, Xn])
+    K = float(amplitude) * np.exp(-_sqdist(X, X) / (2.0 * float(length_scale) ** 2))
+    n_p = Xp.shape[0]
+    K[:n_p, n_p:] *= g
+    K[n_p:, :n_p] *= g
+    return K
+
+
+def _check_gamma(gamma) -> float:
+    try:
+        g = float(gamma)
+    except (TypeError, ValueError):
+        raise TypeError(f"gamma must be a number in [0, 1]; received {gamma!r}") from None
+    if not (np.isfinite(g) and 0.0 <= g <= 1.0):
+        raise ValueError(f"gamma must lie in [0, 1]; received {gamma!r}")
+    return g
+
+
+# --------------------------------------------------------------------------- prior knowledge
+
+def _as_xy(name: str, data, labels=None):
+    """Features dict entry / (X, y) pair -> X (n, d), y (n,) with object indices 0..n_objects-1."""
+    a = np.asarray(data, dtype=float)
+    if a.ndim == 3:
+        if min(a.shape) < 1 or not np.all(np.isfinite(a)):
+            raise ValueError(f"{name} must be a finite array (n_objects, n_trials, d); received {a.shape}")
+        return a.reshape(-1, a.shape[2]), np.repeat(np.arange(a.shape[0]), a.shape[1])
+    raise ValueError(f"{name} must have shape (n_objects, n_trials, n_features); received {a.shape}")
+
+
+class PriorKnowledge:
+    """Prior tactile knowledge: prior objects' observations and their observation models (§4.1).
+
+    Deliberately not a scikit-learn estimator: it is *data* an :class:`ATTL` learner is given,
+    so ``sklearn.base.clone(ATTL(prior=...))`` copies the fitted knowledge instead of
+    returning an unfitted one.
+
+    Per property ``s`` the prior objects' feature observations ``Z_s^prior`` and a one-vs-all GP
+    classifier ``f_s^prior`` over the prior objects (chapter 03's
+    :class:`~tactile_lib.active.gp.OneVsAllGPC`).
+
+    Parameters
+    ----------
+    gp_params : dict or None
+        Parameters of every property's ``OneVsAllGPC``.
+    property_gp_params : dict property -> dict, or None
+        Per-property overrides (e.g. ``{"thermal": {"standardize": False}}``).
+
+    Attributes
+    ----------
+    properties_ : tuple of str
+    n_priors_ : int
+    names_ : ndarray (n_priors,), prior object names (default 0..n_priors-1)
+    X_ : dict property -> ndarray (n_priors, n_trials, d), the prior observations
+    models_ : dict property -> fitted OneVsAllGPC (classes 0..n_priors-1)
+    proba_ : dict property -> ndarray (n_priors, n_trials, n_priors), the prior models' own
+        predictions on the prior observations (their Eq. 6 augmentation)
+    """
+
+    def __init__(self, gp_params=None, property_gp_params=None):
+        self.gp_params = gp_params
+        self.property_gp_params = property_gp_params
+
+    def __repr__(self) -> str:
+        state = f"{self.n_priors_} priors, properties {self.properties_}" if hasattr(self, "models_") else "not fitted"
+        return f"PriorKnowledge({state})"
+
+    def fit(self, features, names=None, models=None) -> "PriorKnowledge":
+        """Fit one observation model per property on the prior objects.
+
+        Parameters
+        ----------
+        features : dict property -> ndarray (n_priors, n_trials, d)
+            At least two prior objects (a one-vs-all model needs two classes).
+        names : sequence of str, optional
+        models : dict property -> fitted OneVsAllGPC, optional
+            Models already fitted on exactly these observations (labels 0..n_priors-1), reused
+            instead of refitting (an experiment that meets the same prior group again).
+
+        Returns
+        -------
+        self
+        """
+        feats = check_feature_dict(features, name="features")
+        self.properties_ = tuple(feats)
+        n = next(iter(feats.values())).shape[0]
+        if n < 2:
+            raise ValueError(f"prior knowledge needs at least two prior objects; received {n}")
+        self.n_priors_ = n
+        self.names_ = np.arange(n) if names is None else np.asarray(names)
+        if self.names_.shape != (n,):
+            raise ValueError(f"names must have length {n}; received {self.names_.shape}")
+        self.X_, self.models_, self.proba_ = {}, {}, {}
+        for k, a in feats.items():
+            params = dict(self.gp_params or {})
+            params.update((self.property_gp_params or {}).get(k, {}))
+            X, y = _as_xy(f"features[{k!r}]", a)
+            model = (models or {}).get(k)
+            if model is None:
+                model = OneVsAllGPC(**params).fit(X, y)
+            elif (not isinstance(model, OneVsAllGPC) or not hasattr(model, "L_") or model.n_features_in_ != a.shape[2]
+                  or not np.array_equal(model.classes_, np.arange(n))):
+                raise ValueError(f"models[{k!r}] must be a OneVsAllGPC fitted on these {n} priors' {a.shape[2]}-D features")
+            self.X_[k], self.models_[k] = a.copy(), model
+            self.proba_[k] = model.predict_proba(X).reshape(a.shape[0], a.shape[1], n)
+        return self
+
+    def _check_fitted(self):
+        if not hasattr(self, "models_"):
+            raise AttributeError("this PriorKnowledge is not fitted yet; call fit(features) first")
+
+    def predict_proba(self, prop: str, X) -> np.ndarray:
+        """``p(o_j | v)`` of every prior object for observations ``X`` (n, d) of ``prop``: (n, n_priors)."""
+        self._check_fitted()
+        if prop not in self.models_:
+            raise ValueError(f"prop must be one of {self.properties_}; received {prop!r}")
+        return self.models_[prop].predict_proba(check_features("X", X, n_features=self.X_[prop].shape[2]))
+
+    def n_features(self, prop: str) -> int:
+        """Feature width of ``prop`` (before augmentation)."""
+        self._check_fitted()
+        return int(self.X_[prop].shape[2])
+
+
+# --------------------------------------------------------------------------- hybrid GP (Eq. 3-4)
+
+class HybridGPC(ClassifierMixin, BaseEstimator):
+    """One-vs-all Laplace GP classifier whose binary problems borrow a source object's samples (Eq. 3–4).
+
+    Binary problem ``c`` ("new object c or not") is trained on every new-domain sample (label 1
+    for class ``c``, 0 otherwise) plus the source samples given for ``c`` (label 1: the selected
+    prior object, regarded as the same object to the degree γ_c), with the kernel of
+    :func:`hybrid_kernel`: new–new and source–source blocks unscaled, cross-domain block × γ_c.
+    Predictions are for new-domain inputs (kernel to the source samples × γ_c). Probabilities
+    follow chapter 03's :class:`~tactile_lib.active.gp.OneVsAllGPC` (Williams–Barber predictive
+    integral, one-vs-all probabilities normalised to sum to one); every class has its own
+    problem, also with two classes.
+
+    Parameters
+    ----------
+    amplitude, length_scale : float or None
+        Kernel amplitude and RBF length scale (standardised units); both ``None`` selects them by
+        maximising the summed Laplace log marginal likelihood of the hybrid problems on
+        ``amplitude_grid`` × (RMS spread × ``length_scale_factors``).
+    amplitude_grid, length_scale_factors : sequence of float or None
+        Defaults: chapter 03's :data:`~tactile_lib.active.gp.DEFAULT_AMPLITUDE_GRID` and
+        :data:`~tactile_lib.active.gp.DEFAULT_LENGTH_SCALE_FACTORS`.
+    standardize : bool
+        Standardise with the *new-domain* training mean / standard deviation (zero spread → 1).
+    max_iter : int
+        Newton iterations of the Laplace mode.
+    min_per_class : float
+        Select on the grid only when the average problem holds ``min_per_class × n_classes``
+        samples (new + source); otherwise chapter 03's fallback hyperparameters.
+
+    Attributes
+    ----------
+    classes_ : ndarray (n_classes,)
+    gamma_ : ndarray (n_classes,)
+    amplitude_, length_scale_ : float
+    selected_ : bool
+    log_marginal_likelihood_ : float
+    n_source_ : ndarray of int (n_classes,), source samples used by each problem (0 when γ = 0)
+    """
+
+    def __init__(self, amplitude=None, length_scale=None, amplitude_grid=None, length_scale_factors=None,
+                 standardize=True, max_iter=100, min_per_class=3.0):
+        self.amplitude = amplitude
+        self.length_scale = length_scale
+        self.amplitude_grid = amplitude_grid
+        self.length_scale_factors = length_scale_factors
+        self.standardize = standardize
+        self.max_iter = max_iter
+        self.min_per_class = min_per_class
+
+    def fit(self, X, y, source_X=None, gamma=None):
+        """Fit the hybrid one-vs-all problems.
+
+        Parameters
+        ----------
+        X : ndarray (n, d), new-domain samples; y : ndarray (n,), their labels (≥ 2 classes)
+        source_X : sequence of n_classes arrays (m_c, d) or None
+            Source samples transferred to each class's problem (in ``classes_`` order, i.e. the
+            sorted labels); ``None`` or an empty array for no source.
+        gamma : ndarray (n_classes,) in [0, 1] or None (all 0)
+
+        Returns
+        -------
+        self
+        """
+        X = check_features("X", X)
+        y = np.asarray(y)
+        if y.ndim != 1 or y.shape[0] != X.shape[0]:
+            raise ValueError(f"y must have shape ({X.shape[0]},); received {y.shape}")
+        classes, y_idx = np.unique(y, return_inverse=True)
+        if classes.size < 2:
+            raise ValueError(f"HybridGPC needs at least two classes; y holds {classes.size}")
+        B, d = classes.size, X.shape[1]
+        if (self.amplitude is None) != (self.length_scale is None):
+            raise ValueError("give both amplitude and length_scale, or neither (to select them on the grid)")
+        if not isinstance(self.max_iter, (int, np.integer)) or self.max_iter < 1:
+            raise ValueError(f"max_iter must be a positive integer; received {self.max_iter!r}")
+        g = np.zeros(B) if gamma is None else np.asarray(gamma, dtype=float)
+        if g.shape != (B,):
+            raise ValueError(f"gamma must have shape ({B},) (one per class); received {g.shape}")
+        for v in g:
+            _check_gamma(v)
+        if source_X is None:
+            source_X = [None] * B
+        if len(source_X) != B:
+            raise ValueError(f"source_X must hold {B} arrays (one per class); received {len(source_X)}")
+        src = []
+        for c, s in enumerate(source_X):
+            if s is None or np.size(s) == 0 or g[c] == 0.0:
+                src.append(np.empty((0, d)))
+            else:
+                src.append(check_features(f"source_X[{c}]", s, n_features=d))
+        self.classes_, self.n_features_in_, self.gamma_ = classes, d, g
+        if self.standardize:
+            self.mean_ = X.mean(0)
+            sd = X.std(0)
+            self.scale_ = np.where(sd > 0, sd, 1.0)
+        else:
+            self.mean_, self.scale_ = np.zeros(d), np.ones(d)
+        Xs = (X - self.mean_) / self.scale_
+        spread = float(np.sqrt(Xs.var(0).sum()))
+        spread = spread if spread > 0 else 1.0
+        n = Xs.shape[0]
+        probs = []
+        for c in range(B):
+            S = (src[c] - self.mean_) / self.scale_
+            Xc = np.vstack([S, Xs])
+            Yc = np.concatenate([np.ones(S.shape[0]), (y_idx == c).astype(float)])
+            scale = np.ones((Xc.shape[0], Xc.shape[0]))
+            m = S.shape[0]
+            scale[:m, m:] = g[c]
+            scale[m:, :m] = g[c]
+            probs.append((Xc, Yc, _sqdist(Xc, Xc), scale, m))
+        self.n_source_ = np.array([p[4] for p in probs])
+        avg = n + self.n_source_.mean()
+        if self.amplitude is not None:
+            amp, ls = float(self.amplitude), float(self.length_scale)
+            if not (np.isfinite(amp) and amp > 0 and np.isfinite(ls) and ls > 0):
+                raise ValueError(f"amplitude and length_scale must be positive; received {self.amplitude}, {self.length_scale}")
+            self.selected_ = False
+        elif avg < float(self.min_per_class) * B:
+            amp, ls = FALLBACK_AMPLITUDE, FALLBACK_LENGTH_FACTOR * spread
+            self.selected_ = False
+        else:
+            amps = np.asarray(self.amplitude_grid if self.amplitude_grid is not None else DEFAULT_AMPLITUDE_GRID, float)
+            lss = spread * np.asarray(self.length_scale_factors if self.length_scale_factors is not None
+                                      else DEFAULT_LENGTH_SCALE_FACTORS, float)
+            if amps.ndim != 1 or lss.ndim != 1 or amps.size == 0 or lss.size == 0 or np.any(amps <= 0) or np.any(lss <= 0):
+                raise ValueError("amplitude_grid and length_scale_factors must be non-empty 1-D sequences of positive values")
+            scores = np.zeros((amps.size, lss.size))
+            for j, l_ in enumerate(lss):
+                for (Xc, Yc, D, scale, _) in probs:
+                    E = np.exp(-D / (2.0 * l_ * l_)) * scale
+                    for i, a_ in enumerate(amps):
+                        scores[i, j] += _laplace_modes(a_ * E, Yc[None], int(self.max_iter))[0][0]
+            i, j = np.unravel_index(np.argmax(scores), scores.shape)
+            amp, ls = float(amps[i]), float(lss[j])
+            self.selected_ = True
+        self.amplitude_, self.length_scale_ = amp, ls
+        self._problems = []
+        lml_total = 0.0
+        for c, (Xc, Yc, D, scale, m) in enumerate(probs):
+            K = amp * np.exp(-D / (2.0 * ls * ls)) * scale
+            lml, pi, wsr, L = _laplace_modes(K, Yc[None], int(self.max_iter))
+            Binv = cho_solve((L[0], True), np.eye(Xc.shape[0]), check_finite=False)
+            M = wsr[0][:, None] * Binv * wsr[0][None, :]
+            dom = np.ones(Xc.shape[0])
+            dom[:m] = g[c]                       # kernel to a new-domain input: × γ for source rows
+            self._problems.append((Xc, (Yc - pi[0]) * dom, dom[:, None] * M * dom[None, :]))
+            lml_total += float(lml[0])
+        self.log_marginal_likelihood_ = lml_total
+        return self
+
+    def _check_fitted(self):
+        if not hasattr(self, "_problems"):
+            raise AttributeError("this HybridGPC is not fitted yet; call fit(X, y, ...) first")
+
+    def latent_mean_and_variance(self, X) -> tuple[np.ndarray, np.ndarray]:
+        """Latent mean and variance of every problem at new-domain inputs, each (n_classes, n)."""
+        self._check_fitted()
+        X = check_features("X", X, n_features=self.n_features_in_)
+        Xs = (X - self.mean_) / self.scale_
+        mean = np.empty((len(self._problems), Xs.shape[0]))
+        var = np.empty_like(mean)
+        for c, (Xc, w, M) in enumerate(self._problems):
+            Ks = self.amplitude_ * np.exp(-_sqdist(Xc, Xs) / (2.0 * self.length_scale_ ** 2))
+            mean[c] = w @ Ks
+            var[c] = self.amplitude_ - np.einsum("im,im->m", Ks, M @ Ks)
+        return mean, np.maximum(var, 1e-15)
+
+    def predict_proba(self, X) -> np.ndarray:
+        """Class probabilities (n, n_classes), rows summing to 1."""
+        mean, var = self.latent_mean_and_variance(X)
+        alpha = 1.0 / (2.0 * var)
+        gam = _LAMBDAS * mean[None]
+        integrals = (np.sqrt(np.pi / alpha)[None] * erf(gam * np.sqrt(alpha[None] / (alpha[None] + _LAMBDAS ** 2)))
+                     / (2.0 * np.sqrt(var * 2.0 * np.pi))[None])
+        P = ((_COEFS * integrals).sum(0) + 0.5 * _COEFS.sum()).T
+        P = np.clip(P, 1e-300, None)
+        return P / P.sum(1, keepdims=True)
+
+    def predict(self, X) -> np.ndarray:
+        """Most probable class of each row, shape (n,)."""
+        return self.classes_[np.argmax(self.predict_proba(X), axis=1)]
+
+
+# --------------------------------------------------------------------------- one property's model
+
+class TransferModel:
+    """The new objects' observation model of one property after transfer (Algorithm 1's inner loop).
+
+    Built by :meth:`fit`: prior selection (Eq. 2), γ (Eq. 5), augmentation (Eq. 6) and the
+    hybrid GP (Eq. 3–4). ``predict_proba`` takes *raw* features and augments them itself, so it
+    plugs into :class:`~tactile_lib.active.atlpp.ATLPP`'s loop in place of a ``OneVsAllGPC``.
+
+    Attributes (after fit)
+    ----------------------
+    classes_ : ndarray (n_new,)
+    mean_prediction_ : ndarray (n_new, n_priors), ``p̄(o_j | Z_i)`` of Eq. 2
+    selected_prior_ : ndarray of int (n_new,), Eq. 2's argmax per new object
+    gamma_ : ndarray (n_new,), Eq. 5
+    gpc_ : HybridGPC
+    """
+
+    def __init__(self, prior: PriorKnowledge, prop: str, *, threshold: float | None = None,
+                 augment: bool = True, transfer: bool = True, gp_params=None):
+        self.prior = prior
+        self.prop = prop
+        self.threshold = threshold
+        self.augment = augment
+        self.transfer = transfer
+        self.gp_params = dict(gp_params or {})
+
+    def _features(self, X, P) -> np.ndarray:
+        return augment_features(X, P) if self.augment else X
+
+    def fit(self, X, y) -> "TransferModel":
+        """Select, weigh and transfer the prior knowledge for the new samples ``X`` (n, d), ``y`` (n,)."""
+        X = check_features("X", X, n_features=self.prior.n_features(self.prop))
+        y = np.asarray(y)
+        classes, y_idx = np.unique(y, return_inverse=True)
+        P = self.prior.predict_proba(self.prop, X)
+        self.classes_ = classes
+        self.mean_prediction_ = mean_prior_prediction(P, y_idx, classes.size)
+        self.selected_prior_, best = select_priors(self.mean_prediction_)
+        t = default_threshold(self.prior.n_priors_) if self.threshold is None else self.threshold
+        self.threshold_ = float(t)
+        self.gamma_ = transfer_gamma(best, t) if self.transfer else np.zeros(classes.size)
+        src = None
+        if self.transfer:
+            Zp = self.prior.X_[self.prop]
+            Pp = self.prior.proba_[self.prop]
+            src = [self._features(Zp[j], Pp[j]) for j in self.selected_prior_]
+        gp = {k: v for k, v in self.gp_params.items() if k != "length_scale_grid"}
+        self.gpc_ = HybridGPC(**gp).fit(self._features(X, P), y, source_X=src, gamma=self.gamma_)
+        self.amplitude_, self.length_scale_ = self.gpc_.amplitude_, self.gpc_.length_scale_
+        self.selected_ = self.gpc_.selected_
+        return self
+
+    def predict_proba(self, X) -> np.ndarray:
+        """p(new object | x) for raw features ``X`` (n, d): (n, n_new)."""
+        X = check_features("X", X, n_features=self.prior.n_features(self.prop))
+        return self.gpc_.predict_proba(self._features(X, self.prior.predict_proba(self.prop, X)))
+
+    def predict(self, X) -> np.ndarray:
+        """Most probable new object of each row."""
+        return self.classes_[np.argmax(self.predict_proba(X), axis=1)]
+
+
+# --------------------------------------------------------------------------- the active learner (Eq. 7-9)
+
+class ATTL(ATLPP):
+    """Active tactile transfer learner, kaboli-attl Algorithm 1 (Eq. 2–9).
+
+    Chapter 03's AT-LPP loop — competence Λ(s, o_i) = mean Shannon entropy of object ``i``'s
+    training samples under property ``s``'s model (Eq. 7–8), ε-greedy choice of the next
+    (object, property) (Eq. 9), refit of the chosen property only, stop when the mean competence
+    stalls — with each property's model a :class:`TransferModel` built from ``prior``: after
+    every observation the chosen property's priors are re-selected (Eq. 2), γ re-estimated
+    (Eq. 5), features re-augmented (Eq. 6) and the hybrid GP refitted (Eq. 3–4).
+
+    Parameters
+    ----------
+    prior : PriorKnowledge
+        Fitted prior knowledge with (at least) the properties to learn.
+    threshold : float in [0, 1) or None
+        Eq. 5 threshold; ``None``: :func:`default_threshold` (twice chance, ``2 / N_prior``; the
+        paper gives no value).
+    augment : bool
+        Use the Eq. 6 augmentation.
+    transfer : bool
+        Use the hybrid GP (``False``: γ = 0 everywhere, augmentation only).
+    strategy, epsilon, reselect_every, tol, patience, gp_params, property_gp_params, random_state
+        As in :class:`~tactile_lib.active.atlpp.ATLPP` (``epsilon`` is Eq. 9's λ, 0.1 here; the
+        paper gives no value).
+
+    Attributes
+    ----------
+    models_ : dict property -> TransferModel
+    selection_history_ : list of dict (step, property, selected_prior (n_new,), gamma (n_new,)),
+        one entry per (re-)transfer
+    plus every attribute of ATLPP.
+    """
+
+    def __init__(self, prior=None, threshold=None, augment=True, transfer=True, strategy="competence",
+                 epsilon=0.1, reselect_every=10, tol=1e-3, patience=10, gp_params=None, property_gp_params=None,
+                 random_state=None):
+        self.prior = prior
+        self.threshold = threshold
+        self.augment = augment
+        self.transfer = transfer
+        super().__init__(strategy=strategy, epsilon=epsilon, reselect_every=reselect_every, tol=tol,
+                         patience=patience, gp_params=gp_params, property_gp_params=property_gp_params,
+                         random_state=random_state)
+
+    def fit(self, X, y):
+        """Initial transfer for every new object and property (Algorithm 1, first loop).
+
+        Parameters
+        ----------
+        X : dict property -> ndarray (n_k, d_k), the one-time data collection of the new objects
+        y : dict property -> ndarray (n_k,), their labels (every new object under every property)
+
+        Returns
+        -------
+        self
+        """
+        if not isinstance(self.prior, PriorKnowledge) or not hasattr(self.prior, "models_"):
+            raise TypeError("prior must be a fitted PriorKnowledge (PriorKnowledge().fit(prior_features)); "
+                            f"received {type(self.prior).__name__}")
+        if self.threshold is not None:
+            transfer_gamma(0.0, self.threshold)           # validates the threshold
+        if isinstance(X, Mapping):
+            for k in X:
+                if k not in self.prior.properties_:
+                    raise ValueError(f"property {k!r} is not in the prior knowledge {self.prior.properties_}")
+                xk = np.asarray(X[k], dtype=float)
+                if xk.ndim == 2 and xk.shape[1] != self.prior.n_features(k):
+                    raise ValueError(f"X[{k!r}] has {xk.shape[1]} features; the prior knowledge of {k!r} has "
+                                     f"{self.prior.n_features(k)}")
+        self.selection_history_ = []
+        self._step = 0
+        return super().fit(X, y)
+
+    def teach(self, obj, prop: str, x) -> "ATTL":
+        """Add one observation and re-transfer the chosen property only (Algorithm 1, second loop)."""
+        self._step = getattr(self, "_step", 0) + 1
+        return super().teach(obj, prop, x)
+
+    def _fit_property(self, k: str, reselect: bool) -> None:
+        params = dict(self.gp_params or {})
+        params.update((self.property_gp_params or {}).get(k, {}))
+        params.pop("length_scale_grid", None)
+        hp = self.hyperparameters_.get(k)
+        if hp is not None and not reselect:
+            params.update(amplitude=hp[0], length_scale=hp[1])
+        model = TransferModel(self.prior, k, threshold=self.threshold, augment=self.augment,
+                              transfer=self.transfer, gp_params=params).fit(self.X_[k], self.y_[k])
+        if model.selected_:
+            self.hyperparameters_[k] = (model.amplitude_, model.length_scale_)
+            self._since_select[k] = 0
+        self.models_[k] = model
+        self._entropy[k] = shannon_entropy(model.predict_proba(self.X_[k]))
+        self.selection_history_.append(dict(step=getattr(self, "_step", 0), property=k,
+                                            selected_prior=model.selected_prior_.copy(),
+                                            gamma=model.gamma_.copy()))
+
+    def transfer_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """Current selected prior index and γ per (new object, property): two arrays (n_new, n_properties)."""
+        self._check_fitted()
+        sel = np.stack([self.models_[k].selected_prior_ for k in self.properties_], axis=1)
+        gam = np.stack([self.models_[k].gamma_ for k in self.properties_], axis=1)
+        return sel, gam
+
+
+# --------------------------------------------------------------------------- many priors (beyond the paper)
+
+class PriorBank(BaseEstimator):
+    """Independent per-prior GP models for very many prior objects (10²–10⁴; beyond kaboli-attl).
+
+    A joint one-vs-all GPC over ``N`` priors costs O((N T)³) to fit and O(N · N T) per
+    prediction; the paper calls 10⁶ priors intractable. Here each prior object ``j`` keeps its
+    own GP, fitted on its ``T`` observations alone as GP regression on the label +1 with prior
+    mean -1 (GPML §6.5, "least-squares classification"):
+    ``f_j(v) = -1 + k_j(v)ᵀ (K_j + σ² I)⁻¹ 2``, variance ``a - k_j(v)ᵀ (K_j + σ² I)⁻¹ k_j(v)``;
+    ``q_j(v) = Φ(f_j / sqrt(1 + var_j))`` and ``p(o_j | v) = q_j / Σ_j q_j`` (one-vs-all
+    normalisation as in Eq. 1). Fit and prediction are batched over priors: O(N T³) and
+    O(n N T (d + T)) — linear in N.
+
+    Parameters
+    ----------
+    length_scale : float, RBF length scale in standardised feature units
+    amplitude : float, kernel amplitude a
+    noise : float, label-noise variance σ²
+
+    Attributes
+    ----------
+    n_priors_, n_trials_ : int
+    means_ : ndarray (n_priors, d), each prior's mean observation (standardised)
+    tree_ : scipy.spatial.cKDTree on ``means_`` (the shortlist index)
+    """
+
+    def __init__(self, length_scale=1.0, amplitude=1.0, noise=0.1):
+        self.length_scale = length_scale
+        self.amplitude = amplitude
+        self.noise = noise
+
+    def fit(self, Z) -> "PriorBank":
+        """Fit from prior observations ``Z`` of shape (n_priors, n_trials, d)."""
+        from scipy.spatial import cKDTree
+
+        Z = np.asarray(Z, dtype=float)
+        if Z.ndim != 3 or min(Z.shape) < 1:
+            raise ValueError(f"Z must have shape (n_priors, n_trials, d); received {Z.shape}")
+        if Z.shape[0] < 2:
+            raise ValueError("PriorBank needs at least two prior objects")
+        if not np.all(np.isfinite(Z)):
+            raise ValueError("Z contains NaN or inf")
+        for name in ("length_scale", "amplitude", "noise"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ValueError(f"{name} must be positive; received {v!r}")
+        N, T, d = Z.shape
+        flat = Z.reshape(-1, d)
+        self.mean_ = flat.mean(0)
+        sd = flat.std(0)
+        self.scale_ = np.where(sd > 0, sd, 1.0)
+        Zs = (Z - self.mean_) / self.scale_
+        sq = (Zs * Zs).sum(2)
+        D = np.maximum(sq[:, :, None] + sq[:, None, :] - 2.0 * Zs @ Zs.transpose(0, 2, 1), 0.0)
+        K = self.amplitude * np.exp(-D / (2.0 * self.length_scale ** 2)) + self.noise * np.eye(T)[None]
+        Kinv = np.linalg.inv(K)
+        self.Z_ = Zs
+        self.Kinv_ = Kinv
+        self.alpha_ = Kinv @ np.full(T, 2.0)          # targets +1 minus the prior mean -1
+        self.n_priors_, self.n_trials_, self.n_features_in_ = N, T, d
+        self.means_ = Zs.mean(1)
+        self.tree_ = cKDTree(self.means_)
+        return self
+
+    def _check_fitted(self):
+        if not hasattr(self, "alpha_"):
+            raise AttributeError("this PriorBank is not fitted yet; call fit(Z) first")
+
+    def predict_proba(self, X, priors=None) -> np.ndarray:
+        """``p(o_j | v)`` for rows of ``X`` (n, d) over all priors or the given ``priors`` (k,).
+
+        Returns
+        -------
+        ndarray (n, n_priors) or (n, k), rows summing to 1 (normalised over the priors considered).
+        """
+        self._check_fitted()
+        X = check_features("X", X, n_features=self.n_features_in_)
+        Xs = (X - self.mean_) / self.scale_
+        if priors is None:
+            Z, Kinv, alpha = self.Z_, self.Kinv_, self.alpha_
+        else:
+            idx = np.asarray(priors)
+            if idx.ndim != 1 or idx.size == 0 or not np.issubdtype(idx.dtype, np.integer):
+                raise ValueError(f"priors must be a non-empty int array (k,); received {idx.dtype} {idx.shape}")
+            if idx.min() < 0 or idx.max() >= self.n_priors_:
+                raise ValueError(f"priors must index 0..{self.n_priors_ - 1}")
+            Z, Kinv, alpha = self.Z_[idx], self.Kinv_[idx], self.alpha_[idx]
+        d2 = np.maximum((Z * Z).sum(2)[None] + (Xs * Xs).sum(1)[:, None, None]
+                        - 2.0 * np.einsum("ktd,nd->nkt", Z, Xs), 0.0)
+        ks = self.amplitude * np.exp(-d2 / (2.0 * self.length_scale ** 2))            # (n, k, T)
+        f = -1.0 + np.einsum("nkt,kt->nk", ks, alpha)
+        var = self.amplitude - np.einsum("nkt,nkt->nk", ks, np.einsum("kts,nks->nkt", Kinv, ks))
+        q = ndtr(f / np.sqrt(1.0 + np.maximum(var, 0.0)))
+        return q / q.sum(1, keepdims=True)
+
+    def shortlist(self, X, k: int) -> np.ndarray:
+        """The ``k`` priors whose mean observation is nearest to the mean of ``X`` (n, d): int (k,)."""
+        self._check_fitted()
+        X = check_features("X", X, n_features=self.n_features_in_)
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 1 <= k <= self.n_priors_:
+            raise ValueError(f"k must be an int in [1, {self.n_priors_}]; received {k!r}")
+        _, idx = self.tree_.query(((X - self.mean_) / self.scale_).mean(0), k=int(k))
+        return np.atleast_1d(idx).astype(np.int64)
+
+    def select(self, X, groups, *, shortlist: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Eq. 2 for every new object: the selected prior and its ``p̄``, each (n_groups,).
+
+        Parameters
+        ----------
+        X : ndarray (n, d), the new objects' observations; groups : int (n,)
+        shortlist : int, optional
+            Evaluate only the ``shortlist`` nearest priors of each new object (k-d tree on the
+            priors' mean observations) instead of all of them.
+        """
+        g = np.asarray(groups)
+        if g.ndim != 1 or g.shape[0] != np.shape(X)[0] or not np.issubdtype(g.dtype, np.integer):
+            raise ValueError(f"groups must be an int array of shape ({np.shape(X)[0]},)")
+        if shortlist is None:
+            return select_priors(mean_prior_prediction(self.predict_proba(X), g))
+        X = check_features("X", X, n_features=self.n_features_in_)
+        n_g = int(g.max()) + 1
+        sel, val = np.empty(n_g, dtype=np.int64), np.empty(n_g)
+        for i in range(n_g):
+            rows = np.flatnonzero(g == i)
+            if rows.size == 0:
+                raise ValueError(f"new object {i} has no observation")
+            cand = self.shortlist(X[rows], shortlist)
+            pbar = self.predict_proba(X[rows], cand).mean(0)
+            b = int(np.argmax(pbar))
+            sel[i], val[i] = cand[b], pbar[b]
+        return sel, val
+

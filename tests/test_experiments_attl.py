@@ -1,0 +1,105 @@
+"""Chapter 05 scenarios: transfer learning curves, paired gains, confusion, prior-selection scaling."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tactile_lib.experiments import run_repetitions
+from tactile_lib.experiments.attl import (load_attl_data, make_synthetic_priors, paired_gain, prepare_split,
+                                          prior_selection_scaling, property_confusion, transfer_curves)
+
+
+def _features(n_obj=9, n_trials=8, rng=0):
+    rng = np.random.default_rng(rng)
+    dims = {"stiffness": 1, "texture": 3}
+    return {k: rng.normal(0, 2.0, (n_obj, 1, d)) + rng.normal(0, 1.0, (n_obj, n_trials, d)) for k, d in dims.items()}
+
+
+KW = dict(new_idx=np.array([6, 7, 8]), n_priors=4, n_steps=4, n_test=3, properties=("stiffness", "texture"))
+
+
+def test_same_seed_same_curves():
+    f = _features()
+    a = pd.DataFrame(transfer_curves(f, rng=7, **KW))
+    b = pd.DataFrame(transfer_curves(f, rng=7, **KW))
+    pd.testing.assert_frame_equal(a, b)
+    c = pd.DataFrame(transfer_curves(f, rng=8, **KW))
+    assert not a.equals(c)
+    assert set(a.method) == {"ATTL", "ATL", "uniform"}
+    assert a.groupby("method").step.max().eq(4).all()
+    # the shared start: ATL and uniform begin from the same samples and the same model
+    s0 = a[a.step == 0].set_index("method").accuracy
+    assert s0["ATL"] == s0["uniform"]
+    assert a[a.method == "ATTL"].mean_gamma.between(0, 1).all()
+    assert a[a.method != "ATTL"].mean_gamma.isna().all()
+
+
+def test_groups_shared_by_runs_and_explicit_priors():
+    f = _features()
+    kw = {k: v for k, v in KW.items() if k != "n_priors"}
+    frame = run_repetitions(transfer_curves, 4, rng=1, progress=False, features=f, n_priors=3, group_seed=5,
+                            runs_per_group=2, methods=("ATTL",), **kw)
+    groups = frame.groupby("repetition").priors.first()
+    assert groups[0] == groups[1] and groups[2] == groups[3]
+    rows = transfer_curves(f, rng=0, prior_idx=np.array([0, 2]), methods=("ATTL",), **kw)
+    assert rows[0]["priors"] == "0 2" and rows[0]["n_priors"] == 2
+    with pytest.raises(ValueError, match="n_priors"):
+        transfer_curves(f, rng=0, n_priors=20, **kw)
+    with pytest.raises(ValueError, match="method"):
+        transfer_curves(f, rng=0, n_priors=3, methods=("magic",), **kw)
+
+
+def test_random_new_objects_fig8():
+    f = _features()
+    rows = transfer_curves(f, rng=3, new_idx=None, n_new=3, n_priors=3, n_steps=2, n_test=3,
+                           properties=("texture",), methods=("ATTL", "ATL"))
+    assert len(rows) == 2 * 3
+
+
+def test_prepare_split_disjoint_and_thermal_pca():
+    rng = np.random.default_rng(0)
+    f = {"thermal": rng.normal(size=(6, 12, 30)), "texture": rng.normal(size=(6, 12, 2))}
+    s = prepare_split(f, [0, 1, 2], [3, 4, 5], properties=("thermal", "texture"), n_test=4, rng=0)
+    assert s.features["thermal"].shape == (3, 12, 10)
+    assert s.gp_params == {"thermal": {"standardize": False}}
+    assert s.pool.shape == (3, 7) and s.Xtest["texture"].shape == (12, 2)
+    with pytest.raises(ValueError, match="disjoint"):
+        prepare_split(f, [0, 1, 3], [3, 4], properties=("texture",))
+
+
+def test_paired_gain_interval():
+    frame = pd.DataFrame({"repetition": [0, 0, 1, 1, 2, 2], "method": ["a", "b"] * 3, "step": 0,
+                          "accuracy": [0.6, 0.5, 0.7, 0.5, 0.8, 0.5]})
+    g, lo, hi = paired_gain(frame, "a", "b", step=0)
+    assert g == pytest.approx(0.2)
+    assert lo < 0.2 < hi
+    with pytest.raises(ValueError, match="methods"):
+        paired_gain(frame, "a", "c")
+
+
+def test_property_confusion_is_symmetric_percentages():
+    f = _features(n_trials=20)
+    C = property_confusion(f, rng=0)
+    for m in C.values():
+        assert m.shape == (9, 9)
+        np.testing.assert_allclose(m, m.T)
+        assert m.min() >= 0 and m.max() <= 100
+        assert m.sum() == pytest.approx(100.0 * 9)          # every object's test trials, once each
+    with pytest.raises(ValueError, match="n_train"):
+        property_confusion(f, n_train=15, n_test=10)
+
+
+def test_prior_selection_scaling_rows():
+    rows = prior_selection_scaling((30, 60), shortlist=10, repeat=1, rng=0)
+    assert [r["n_priors"] for r in rows] == [30, 60]
+    for r in rows:
+        assert 0 <= r["hit_full"] <= 1 and 0 <= r["agreement"] <= 1 and r["seconds_full"] > 0
+    Z, X, src = make_synthetic_priors(20, n_new=5, rng=1)
+    assert Z.shape == (20, 20, 12) and X.shape == (5, 12) and len(set(src.tolist())) == 5
+
+
+def test_load_attl_data_committed_dataset():
+    d = load_attl_data()
+    assert len(d.names) == 28 and d.is_prior.sum() == 21
+    assert set(d.unrelated) >= {"stiffness", "texture", "thermal", "all_properties"}
+    assert all(np.all(d.is_prior[v]) for v in d.unrelated.values())
