@@ -27,7 +27,8 @@ import numpy as np
 from ..runtime import check_rng, spawn_rngs
 
 __all__ = ["AttlData", "load_attl_data", "PreparedSplit", "prepare_split", "transfer_curves", "METHODS",
-           "property_confusion", "make_synthetic_priors", "prior_selection_scaling", "paired_gain"]
+           "property_confusion", "make_synthetic_priors", "prior_selection_scaling", "paired_gain", "group_rng",
+           "prior_group"]
 
 #: method name -> (learner, strategy); ATTL uses the prior knowledge, the others do not.
 METHODS: dict[str, str] = {"ATTL": "competence", "ATL": "competence", "uniform": "uniform"}
@@ -126,7 +127,7 @@ class PreparedSplit:
 
 
 def prepare_split(features, prior_idx, new_idx, *, properties: Sequence[str] = PROPERTIES, n_test: int = 10,
-                  rng=None) -> PreparedSplit:
+                  n_prior_trials: int | None = None, rng=None) -> PreparedSplit:
     """Split, reduce and fit the prior knowledge for one repetition.
 
     The new objects' trials are split into a training pool and ``n_test`` held-out trials per
@@ -134,7 +135,8 @@ def prepare_split(features, prior_idx, new_idx, *, properties: Sequence[str] = P
     property is the initial sample. The thermal feature (if wider than 10) is reduced to 10-D by
     :class:`~tactile_lib.features.thermal.ThermalPCA` fitted on the *prior* objects' trials (part
     of the prior knowledge), and its components are not re-standardised by the GPs. The prior
-    knowledge uses all trials of the prior objects (§5.4.1: 20 per action).
+    knowledge uses all trials of the prior objects (§5.4.1: 20 per action), or the first
+    ``n_prior_trials`` of them (a cheaper default scale).
     """
     from ..active.atlpp import check_feature_dict, split_trials
     from ..features.thermal import ThermalPCA
@@ -147,10 +149,14 @@ def prepare_split(features, prior_idx, new_idx, *, properties: Sequence[str] = P
     if np.intersect1d(prior_idx, new_idx).size:
         raise ValueError("prior_idx and new_idx must be disjoint")
     rng = check_rng(rng)
+    n_all = min(a.shape[1] for a in feats.values())
+    n_pt = n_all if n_prior_trials is None else int(n_prior_trials)
+    if not 2 <= n_pt <= n_all:
+        raise ValueError(f"n_prior_trials must be an int in [2, {n_all}]; received {n_prior_trials!r}")
     data, gp_params = {}, {}
     for k, a in feats.items():
         if a.shape[2] > 10:
-            pca = ThermalPCA(n_components=10).fit(a[prior_idx].reshape(-1, a.shape[2]))
+            pca = ThermalPCA(n_components=10).fit(a[prior_idx, :n_pt].reshape(-1, a.shape[2]))
             a = pca.transform(a.reshape(-1, a.shape[2])).reshape(a.shape[0], a.shape[1], -1)
             gp_params[k] = {"standardize": False}
         data[k] = a
@@ -162,7 +168,7 @@ def prepare_split(features, prior_idx, new_idx, *, properties: Sequence[str] = P
     X0 = {k: a[np.arange(n_new), first] for k, a in new.items()}
     y0 = {k: np.arange(n_new) for k in new}
     Xtest = {k: a[np.arange(n_new)[:, None], test].reshape(-1, a.shape[2]) for k, a in new.items()}
-    prior_feats = {k: a[prior_idx] for k, a in data.items()}
+    prior_feats = {k: a[prior_idx, :n_pt] for k, a in data.items()}
     models = {}
     for k, a in prior_feats.items():
         key = (k, a.shape, hashlib.sha1(np.ascontiguousarray(a).tobytes()).hexdigest(), repr(gp_params.get(k)))
@@ -195,7 +201,8 @@ def transfer_curves(features, *, rng=None, repetition: int = 0, prior_candidates
                     n_priors: int | None = 10, prior_idx=None, n_new: int = 7, properties: Sequence[str] = PROPERTIES,
                     n_steps: int = 60, methods: Sequence[str] = ("ATTL", "ATL", "uniform"), n_test: int = 10,
                     epsilon: float = 0.1, threshold: float | None = None, reselect_every: int = 10,
-                    condition: str = "", group_seed: int | None = None, runs_per_group: int = 1) -> list[dict]:
+                    condition: str = "", group_seed: int | None = None, runs_per_group: int = 1,
+                    n_prior_trials: int | None = None) -> list[dict]:
     """One repetition of the Fig. 6 study (and Figs. 7, 8, 12): accuracy vs observations per method.
 
     Parameters
@@ -224,7 +231,7 @@ def transfer_curves(features, *, rng=None, repetition: int = 0, prior_candidates
     g_split, g_group, *g_method = spawn_rngs(rng, 2 + len(methods))
     if group_seed is not None:
         # runs_per_group consecutive repetitions share one random prior group (Fig. 6: 10 groups x 5 runs)
-        g_group = np.random.default_rng([int(group_seed), int(repetition) // int(runs_per_group)])
+        g_group = group_rng(group_seed, int(repetition) // int(runs_per_group))
     if new_idx is None:
         new_idx = np.sort(g_group.choice(n_obj, size=n_new, replace=False))
     new_idx = np.asarray(new_idx, dtype=np.int64)
@@ -234,7 +241,8 @@ def transfer_curves(features, *, rng=None, repetition: int = 0, prior_candidates
         if n_priors is None or not 2 <= int(n_priors) <= cand.size:
             raise ValueError(f"n_priors must be an int in [2, {cand.size}]; received {n_priors!r}")
         prior_idx = np.sort(g_group.choice(cand, size=int(n_priors), replace=False))
-    split = prepare_split(features, prior_idx, new_idx, properties=properties, n_test=n_test, rng=g_split)
+    split = prepare_split(features, prior_idx, new_idx, properties=properties, n_test=n_test,
+                          n_prior_trials=n_prior_trials, rng=g_split)
     props = tuple(properties)
     n_new = new_idx.size
     rows = []
@@ -266,6 +274,21 @@ def transfer_curves(features, *, rng=None, repetition: int = 0, prior_candidates
                 stopped = step
             rows.append(row(step, int(q.object), q.property, stopped is not None))
     return rows
+
+
+def group_rng(group_seed: int, group: int) -> np.random.Generator:
+    """The generator that draws prior group ``group`` of a study seeded with ``group_seed``.
+
+    :func:`transfer_curves` draws (random new objects, then) ``n_priors`` of the candidates from
+    it with ``choice(..., replace=False)``; :func:`prior_group` repeats that draw.
+    """
+    return np.random.default_rng([int(group_seed), int(group)])
+
+
+def prior_group(prior_candidates, n_priors: int, group_seed: int, group: int = 0) -> np.ndarray:
+    """The prior objects of group ``group`` (sorted), exactly as :func:`transfer_curves` draws them
+    for fixed new objects."""
+    return np.sort(group_rng(group_seed, group).choice(np.unique(prior_candidates), size=int(n_priors), replace=False))
 
 
 def paired_gain(frame, a: str, b: str, *, step: int | None = None, by: str = "method") -> tuple[float, float, float]:
@@ -354,11 +377,13 @@ def make_synthetic_priors(n_priors: int, *, n_trials: int = 20, n_features: int 
 
 
 def prior_selection_scaling(n_priors: Sequence[int] = (100, 1000, 10000), *, shortlist: int = 50, repeat: int = 3,
-                            n_trials: int = 20, n_features: int = 12, n_new: int = 7, rng=0) -> list[dict]:
+                            n_trials: int = 20, n_features: int = 12, n_new: int = 7, noise: float = 0.3,
+                            rng=0) -> list[dict]:
     """Time Eq. 2 (all new objects, all priors) against the number of priors, with and without a shortlist.
 
     For each size a :class:`~tactile_lib.transfer.attl.PriorBank` is fitted on synthetic priors
-    (:func:`make_synthetic_priors`) and the selection for ``n_new`` one-shot new objects is timed
+    (:func:`make_synthetic_priors`, trial noise ``noise`` around unit-variance object centres)
+    and the selection for ``n_new`` one-shot new objects is timed
     (best of ``repeat``): exhaustively over all priors, and over the ``shortlist`` priors nearest
     in mean feature (k-d tree). Returns rows: n_priors, seconds_full, seconds_shortlist,
     fit_seconds, hit_full / hit_shortlist (fraction of new objects whose true source prior is
@@ -368,7 +393,8 @@ def prior_selection_scaling(n_priors: Sequence[int] = (100, 1000, 10000), *, sho
 
     rows = []
     for n, g in zip(n_priors, spawn_rngs(rng, len(n_priors))):
-        Z, X, src = make_synthetic_priors(int(n), n_trials=n_trials, n_features=n_features, n_new=n_new, rng=g)
+        Z, X, src = make_synthetic_priors(int(n), n_trials=n_trials, n_features=n_features, n_new=n_new,
+                                          noise=noise, rng=g)
         t0 = time.perf_counter()
         bank = PriorBank(length_scale=1.0).fit(Z)
         t_fit = time.perf_counter() - t0

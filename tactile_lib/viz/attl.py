@@ -1,0 +1,121 @@
+"""Figures of chapter 05 (ATTL, kaboli-attl): relatedness and γ maps, the hybrid kernel, learning
+curves of ATTL / ATL / uniform, per-property confusion (Figs. 9–11) and the prior-selection scaling.
+Every helper returns a matplotlib Figure (never ``plt.show()``)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+__all__ = ["plot_relatedness", "plot_hybrid_kernel", "plot_transfer_curves", "plot_gain_bars", "plot_confusion",
+           "plot_selection_scaling"]
+
+_COLORS = {"ATTL": "C3", "ATL": "C0", "uniform": "C7"}
+
+
+def _new_axes(ax, figsize):
+    if ax is None:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=figsize, layout="constrained")
+        return fig, fig.add_subplot(111)
+    return ax.figure, ax
+
+
+def plot_relatedness(mean_prediction, new_names: Sequence[str], prior_names: Sequence[str], *, threshold=None,
+                     title: str = "", ax=None):
+    """Heat map of ``p̄(o_j | Z_i)`` (Eq. 2), the selected prior of each new object marked.
+
+    Markers: filled circle when ``p̄ > threshold`` (transferred, Eq. 5), open circle otherwise.
+    """
+    M = np.asarray(mean_prediction, float)
+    fig, ax = _new_axes(ax, (0.32 * M.shape[1] + 2.5, 0.32 * M.shape[0] + 1.6))
+    im = ax.imshow(M, cmap="viridis", aspect="auto", vmin=0)
+    best = M.argmax(1)
+    for i, j in enumerate(best):
+        filled = threshold is None or M[i, j] > threshold
+        ax.plot(j, i, "o", ms=6, mfc="w" if filled else "none", mec="w")
+    ax.set_xticks(range(len(prior_names)), prior_names, rotation=90, fontsize=7)
+    ax.set_yticks(range(len(new_names)), new_names, fontsize=8)
+    ax.set_xlabel("prior object")
+    ax.set_title(title or "relatedness p̄(prior | new object), Eq. 2")
+    fig.colorbar(im, ax=ax, label="mean prior-model probability (–)")
+    return fig
+
+
+def plot_hybrid_kernel(K, n_prior: int, *, title: str = "", ax=None):
+    """The hybrid-GP kernel matrix of Eq. 4 with the domain blocks outlined."""
+    K = np.asarray(K, float)
+    fig, ax = _new_axes(ax, (4.0, 3.6))
+    im = ax.imshow(K, cmap="magma", vmin=0)
+    ax.axhline(n_prior - 0.5, color="w", lw=1)
+    ax.axvline(n_prior - 0.5, color="w", lw=1)
+    ax.set_xlabel("sample (prior | new)")
+    ax.set_ylabel("sample (prior | new)")
+    ax.set_title(title or "hybrid kernel K, Eq. 4")
+    fig.colorbar(im, ax=ax, label="k(x, x') (latent variance, –)")
+    return fig
+
+
+def plot_transfer_curves(frame, *, x: str = "n_samples", title: str = "", ax=None):
+    """Mean ± standard deviation of test accuracy vs collected observations per method (Fig. 6)."""
+    fig, ax = _new_axes(ax, (5.0, 3.4))
+    for name, g in frame.groupby("method", sort=False):
+        s = g.groupby(x)["accuracy"].agg(["mean", "std"]).fillna(0.0)
+        xs = s.index.to_numpy(float)
+        ax.plot(xs, s["mean"], color=_COLORS.get(name), label=name)
+        ax.fill_between(xs, s["mean"] - s["std"], s["mean"] + s["std"], color=_COLORS.get(name), alpha=0.15, lw=0)
+    ax.set_xlabel("feature observations collected")
+    ax.set_ylabel("test accuracy (fraction)")
+    ax.set_title(title)
+    ax.legend(frameon=False)
+    return fig
+
+
+def plot_gain_bars(labels: Sequence[str], gains, lows, highs, *, title: str = "", ylabel: str = "",
+                   xlabel: str = "condition", ax=None):
+    """Gains with their 95 % intervals as bars with error bars (fewer priors, unrelated priors)."""
+    g, lo, hi = (np.asarray(v, float) for v in (gains, lows, highs))
+    fig, ax = _new_axes(ax, (4.4, 3.2))
+    xs = np.arange(len(labels))
+    ax.bar(xs, g, color="C3", alpha=0.7)
+    ax.errorbar(xs, g, yerr=[g - lo, hi - g], fmt="none", ecolor="k", capsize=3)
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xticks(xs, labels)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel or "accuracy gain (fraction)")
+    ax.set_title(title)
+    return fig
+
+
+def plot_confusion(confusion, names: Sequence[str], n_prior: int, *, title: str = "", ax=None):
+    """Per-property confusion of all objects, 0–100 (kaboli-attl Figs. 9–11); prior | new split marked."""
+    C = np.asarray(confusion, float)
+    fig, ax = _new_axes(ax, (6.0, 5.2))
+    im = ax.imshow(C, cmap="Blues", vmin=0, vmax=100)
+    for v in (n_prior - 0.5,):
+        ax.axhline(v, color="C3", lw=1)
+        ax.axvline(v, color="C3", lw=1)
+    ax.set_xticks(range(len(names)), names, rotation=90, fontsize=6)
+    ax.set_yticks(range(len(names)), names, fontsize=6)
+    ax.set_title(title or "confusion (0 dissimilar – 100 similar)")
+    fig.colorbar(im, ax=ax, label="symmetrised confusion (%)")
+    return fig
+
+
+def plot_selection_scaling(rows, *, ax=None):
+    """Eq. 2 time against the number of priors, exhaustive vs shortlist (log–log)."""
+    import pandas as pd
+
+    f = pd.DataFrame(rows)
+    fig, ax = _new_axes(ax, (4.4, 3.2))
+    ax.loglog(f.n_priors, f.seconds_full, "o-", color="C3", label="all priors")
+    ax.loglog(f.n_priors, f.seconds_shortlist, "s--", color="C0", label="k-d-tree shortlist")
+    n = f.n_priors.to_numpy(float)
+    ax.loglog(n, f.seconds_full.iloc[0] * n / n[0], ":", color="0.5", label="linear")
+    ax.axhline(1.0, color="k", lw=0.8, ls="--")
+    ax.set_xlabel("number of prior objects")
+    ax.set_ylabel("prior selection time (s)")
+    ax.legend(frameon=False)
+    return fig
