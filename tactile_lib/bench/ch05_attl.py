@@ -5,8 +5,8 @@
   10 priors of 20 trials, 3 properties, ~20 observations per property);
 * prior selection (Eq. 2 for 7 one-shot new objects) against the number of priors, 10²–10⁴
   synthetic priors (:class:`~tactile_lib.transfer.attl.PriorBank`), exhaustive and with the
-  k-d-tree shortlist; target ≤ 1 s at 10⁴ priors and linear growth (the 10⁴ / 10² time ratio
-  is reported against the linear 100×);
+  k-d-tree shortlist; target ≤ 1 s at 10⁴ priors and linear growth (the 10⁴ / 10³ time ratio
+  is reported against the linear 10×, with 50 % slack for timing noise);
 * the Fig. 6 study at paper scale (10 groups × 5 runs, 60 observations, three properties, plus
   30 observations per single property) on synthetic 28-object features; ``quick`` times one
   group of one run and extrapolates. Target ≤ 15 min on 2 cores (issue 12).
@@ -83,9 +83,9 @@ def _benchmarks(quick: bool) -> list[BenchResult]:
                                "issue 12 target: <= 1 s at 10^4 priors"))
         out.append(BenchResult(f"prior selection (Eq. 2), {n} priors, shortlist {r['shortlist']}", r["seconds_shortlist"],
                                "s", 1.0, False, "issue 12 target: <= 1 s at 10^4 priors"))
-    out.append(BenchResult("prior selection growth 10^2 -> 10^4 priors (time ratio)",
-                           by_n[10000]["seconds_full"] / by_n[100]["seconds_full"], "×", 100.0, False,
-                           "linear growth = 100×"))
+    out.append(BenchResult("prior selection growth 10^3 -> 10^4 priors (time ratio)",
+                           by_n[10000]["seconds_full"] / by_n[1000]["seconds_full"], "×", 10.0 * 1.5, False,
+                           "linear growth = 10× (+50 % slack; at 10^2 fixed overheads dominate)"))
     if quick:
         t_cold = fig6_study_seconds(1, 1)                     # prior fits + one run
         t_warm = fig6_study_seconds(1, 1, cold=False)         # one more run of the same group

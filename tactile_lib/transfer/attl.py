@@ -78,6 +78,9 @@ __all__ = [
     "shannon_entropy",
 ]
 
+#: priors evaluated per block in :meth:`PriorBank.predict_proba` (keeps the temporaries in cache).
+_BANK_BLOCK: int = 512
+
 #: Default Eq. 5 threshold in units of chance, ``threshold = DEFAULT_THRESHOLD_FACTOR / N_prior``
 #: (the paper gives no value; see the module doc).
 DEFAULT_THRESHOLD_FACTOR: float = 2.0
@@ -790,12 +793,16 @@ class PriorBank(BaseEstimator):
             if idx.min() < 0 or idx.max() >= self.n_priors_:
                 raise ValueError(f"priors must index 0..{self.n_priors_ - 1}")
             Z, Kinv, alpha = self.Z_[idx], self.Kinv_[idx], self.alpha_[idx]
-        d2 = np.maximum((Z * Z).sum(2)[None] + (Xs * Xs).sum(1)[:, None, None]
-                        - 2.0 * np.einsum("ktd,nd->nkt", Z, Xs), 0.0)
-        ks = self.amplitude * np.exp(-d2 / (2.0 * self.length_scale ** 2))            # (n, k, T)
-        f = -1.0 + np.einsum("nkt,kt->nk", ks, alpha)
-        var = self.amplitude - np.einsum("nkt,nkt->nk", ks, np.einsum("kts,nks->nkt", Kinv, ks))
-        q = ndtr(f / np.sqrt(1.0 + np.maximum(var, 0.0)))
+        q = np.empty((Xs.shape[0], Z.shape[0]))
+        xx = (Xs * Xs).sum(1)
+        for a in range(0, Z.shape[0], _BANK_BLOCK):          # blocks of priors stay in cache; linear in N
+            b = slice(a, a + _BANK_BLOCK)
+            Zb = Z[b]
+            d2 = np.maximum((Zb * Zb).sum(2)[:, :, None] + xx[None, None, :] - 2.0 * (Zb @ Xs.T), 0.0)
+            ks = self.amplitude * np.exp(-d2 / (2.0 * self.length_scale ** 2))          # (k, T, n)
+            f = -1.0 + (ks * alpha[b][:, :, None]).sum(1)                                 # (k, n)
+            var = self.amplitude - (ks * (Kinv[b] @ ks)).sum(1)
+            q[:, b] = ndtr(f / np.sqrt(1.0 + np.maximum(var, 0.0))).T
         return q / q.sum(1, keepdims=True)
 
     def shortlist(self, X, k: int) -> np.ndarray:
