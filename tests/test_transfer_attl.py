@@ -135,7 +135,7 @@ def test_hybrid_bad_inputs():
 # --------------------------------------------------------------------------- prior knowledge and selection
 
 def _priors(n_prior=6, rng=0, d=2):
-    a, _ = _blobs(n_prior, 20, d, rng, sep=3.0, noise=0.6)
+    a, _ = _blobs(n_prior, 10, d, rng, sep=3.0, noise=0.6)
     return {"s": a, "t": a[..., :1] * 2.0}
 
 
@@ -150,7 +150,7 @@ def test_prior_selection_picks_the_duplicated_object():
     idx, val = select_priors(mean_prior_prediction(prior.predict_proba("s", Z), g))
     assert idx.tolist() == [3, 1]
     assert np.all(val > default_threshold(prior.n_priors_))
-    assert prior.proba_["s"].shape == (6, 20, 6)
+    assert prior.proba_["s"].shape == (6, 10, 6)
 
 
 def test_prior_knowledge_reuses_given_models_and_checks_them():
