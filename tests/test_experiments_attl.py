@@ -5,8 +5,15 @@ import pandas as pd
 import pytest
 
 from tactile_lib.experiments import run_repetitions
-from tactile_lib.experiments.attl import (load_attl_data, make_synthetic_priors, paired_gain, prepare_split,
-                                          prior_selection_scaling, property_confusion, transfer_curves)
+from tactile_lib.experiments.attl import (
+    load_attl_data,
+    make_synthetic_priors,
+    paired_gain,
+    prepare_split,
+    prior_selection_scaling,
+    property_confusion,
+    transfer_curves,
+)
 
 
 def _features(n_obj=9, n_trials=8, rng=0):

@@ -2,10 +2,16 @@
 
 import numpy as np
 
-from tactile_lib.exercises import check
-from tactile_lib.transfer.attl import (augment_features, default_threshold, hybrid_kernel, mean_prior_prediction,
-                                       select_priors, transfer_gamma)
 import tactile_lib.graders.ch05  # noqa: F401  (registers the exercises)
+from tactile_lib.exercises import check
+from tactile_lib.transfer.attl import (
+    augment_features,
+    default_threshold,
+    hybrid_kernel,
+    mean_prior_prediction,
+    select_priors,
+    transfer_gamma,
+)
 
 
 def test_graders_agree_with_the_library():

@@ -6,9 +6,18 @@ from sklearn.base import clone
 
 from tactile_lib.active.atlpp import ATLPP
 from tactile_lib.active.gp import OneVsAllGPC
-from tactile_lib.transfer.attl import (ATTL, HybridGPC, PriorBank, PriorKnowledge, augment_features,
-                                       default_threshold, hybrid_kernel, mean_prior_prediction, select_priors,
-                                       transfer_gamma)
+from tactile_lib.transfer.attl import (
+    ATTL,
+    HybridGPC,
+    PriorBank,
+    PriorKnowledge,
+    augment_features,
+    default_threshold,
+    hybrid_kernel,
+    mean_prior_prediction,
+    select_priors,
+    transfer_gamma,
+)
 
 
 def _blobs(n_obj, n_trials, d, rng, sep=3.0, noise=1.0):

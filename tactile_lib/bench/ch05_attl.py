@@ -18,9 +18,13 @@ import time
 
 import numpy as np
 
-from . import BenchResult, timeit
-from ..experiments.attl import _PRIOR_MODEL_CACHE, prior_selection_scaling, transfer_curves
+from ..experiments.attl import (
+    _PRIOR_MODEL_CACHE,
+    prior_selection_scaling,
+    transfer_curves,
+)
 from ..transfer.attl import ATTL, PriorKnowledge
+from . import BenchResult, timeit
 
 __all__ = ["benchmarks", "fig6_study_seconds", "synthetic_attl_features"]
 

@@ -1,7 +1,7 @@
 """Graders for notebook 05's exercises (active tactile transfer learning, kaboli-attl)."""
 
-from ..exercises import numeric_grader as _close, register_exercise
-
+from ..exercises import numeric_grader as _close
+from ..exercises import register_exercise
 
 register_exercise(
     "05.1",

@@ -50,7 +50,7 @@ batched computation, with a k-d-tree shortlist of priors on the objects' mean fe
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 
 import numpy as np
 from scipy.linalg import cho_solve
@@ -58,9 +58,19 @@ from scipy.special import erf, ndtr
 from sklearn.base import BaseEstimator, ClassifierMixin
 
 from ..active.atlpp import ATLPP, check_feature_dict
-from ..active.gp import (_COEFS, _LAMBDAS, DEFAULT_AMPLITUDE_GRID, DEFAULT_LENGTH_SCALE_FACTORS,
-                         FALLBACK_AMPLITUDE, FALLBACK_LENGTH_FACTOR, OneVsAllGPC, _laplace_modes, _sqdist,
-                         check_features, shannon_entropy)
+from ..active.gp import (
+    _COEFS,
+    _LAMBDAS,
+    DEFAULT_AMPLITUDE_GRID,
+    DEFAULT_LENGTH_SCALE_FACTORS,
+    FALLBACK_AMPLITUDE,
+    FALLBACK_LENGTH_FACTOR,
+    OneVsAllGPC,
+    _laplace_modes,
+    _sqdist,
+    check_features,
+    shannon_entropy,
+)
 
 __all__ = [
     "DEFAULT_THRESHOLD_FACTOR",
