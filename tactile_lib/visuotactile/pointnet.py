@@ -1,0 +1,546 @@
+"""xAVTNet: PointNet features + three fully-connected layers (murali-xavtnet §II-B, §III-A).
+
+Architecture (paper scale, :meth:`XAVTNetConfig.paper`): PointNet (Qi et al., CVPR 2017) with an
+input transform net (3 x 3) and a feature transform net (64 x 64), shared point MLPs 64-64 and
+64-128-1024, max pooling to a 1024-d global feature; then fc1 512 and fc2 256, each with batch
+norm and ReLU, dropout 0.4 on fc2, and fc3 with k outputs. Trained with Adam (learning rate 1e-3)
+and cross-entropy (plus PointNet's feature-transform orthogonality penalty, weight 1e-3, as in
+Qi et al.). The transform nets follow PointNet: point MLP 64-128-1024, max pooling, fc 512-256,
+a k x k matrix initialised at the identity.
+
+The default scale (:meth:`XAVTNetConfig.small`) keeps the same layers and shrinks their widths
+(global feature 256, fc1 128, fc2 64; transform nets 32-64-256 / 128-64) so a notebook trains on
+two CPU cores within its time budget; the clouds shrink too (the experiment's choice, 256 points).
+
+Inputs are batches of clouds ``(n, m, 3)`` in metres, world frame with the object's bounding-box
+centre on the z-axis (known a priori, §II-D); they are multiplied by ``input_scale`` (10 per m:
+a 10 cm object spans about one unit) before the network.
+
+Determinism: every call that creates weights or draws dropout masks runs inside
+``torch.random.fork_rng`` seeded from the estimator's numpy generator, with
+``torch.use_deterministic_algorithms(True)`` for the duration (the previous global settings are
+restored), so the same seed gives the same weights and the global torch RNG is untouched.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..runtime import check_rng
+
+__all__ = [
+    "XAVTNet",
+    "XAVTNetClassifier",
+    "XAVTNetConfig",
+    "check_point_clouds",
+    "seeded_torch",
+]
+
+
+@dataclass(frozen=True)
+class XAVTNetConfig:
+    """Layer widths of xAVTNet.
+
+    Attributes
+    ----------
+    point_mlp1 : tuple of int
+        Shared MLP before the feature transform (paper 64, 64).
+    point_mlp2 : tuple of int
+        Shared MLP after it; its last width is the global feature (paper 64, 128, 1024).
+    tnet_mlp, tnet_fc : tuple of int
+        Transform nets' point MLP and fully-connected widths (paper 64-128-1024, 512-256).
+    fc1, fc2 : int
+        Hidden fully-connected widths (paper 512, 256).
+    dropout : float
+        Dropout probability on fc2 (paper 0.4).
+    input_transform, feature_transform : bool
+        Use the 3 x 3 input and the feature transform nets (paper: both).
+    input_scale : float
+        Factor applied to the coordinates (m) before the network, 1/m.
+    """
+
+    point_mlp1: tuple = (64, 64)
+    point_mlp2: tuple = (64, 128, 1024)
+    tnet_mlp: tuple = (64, 128, 1024)
+    tnet_fc: tuple = (512, 256)
+    fc1: int = 512
+    fc2: int = 256
+    dropout: float = 0.4
+    input_transform: bool = True
+    feature_transform: bool = True
+    input_scale: float = 10.0
+
+    def __post_init__(self):
+        for name in ("point_mlp1", "point_mlp2", "tnet_mlp", "tnet_fc"):
+            v = getattr(self, name)
+            if len(v) < 1 or any(int(w) < 1 for w in v):
+                raise ValueError(f"{name} must be a non-empty tuple of positive widths; received {v!r}")
+        if self.fc1 < 1 or self.fc2 < 1:
+            raise ValueError(f"fc1 and fc2 must be positive; received {self.fc1}, {self.fc2}")
+        if not 0 <= self.dropout < 1:
+            raise ValueError(f"dropout must be in [0, 1); received {self.dropout}")
+        if not (np.isfinite(self.input_scale) and self.input_scale > 0):
+            raise ValueError(f"input_scale must be positive; received {self.input_scale}")
+
+    @classmethod
+    def paper(cls) -> XAVTNetConfig:
+        """The paper's widths (global feature 1024, fc 512 / 256)."""
+        return cls()
+
+    @classmethod
+    def small(cls) -> XAVTNetConfig:
+        """Default-scale widths: the same layers, a quarter of the paper's widths."""
+        return cls(point_mlp1=(32, 32), point_mlp2=(32, 64, 256), tnet_mlp=(32, 64, 256), tnet_fc=(128, 64),
+                   fc1=128, fc2=64)
+
+    @classmethod
+    def tiny(cls) -> XAVTNetConfig:
+        """For unit tests only."""
+        return cls(point_mlp1=(8,), point_mlp2=(8, 16), tnet_mlp=(8, 16), tnet_fc=(16,), fc1=16, fc2=8)
+
+    @property
+    def global_dim(self) -> int:
+        return int(self.point_mlp2[-1])
+
+
+def check_point_clouds(X, *, min_points: int = 1, name: str = "X") -> np.ndarray:
+    """Validate a batch of point clouds and return it as float32 of shape (n, m, 3).
+
+    Raises
+    ------
+    ValueError
+        If ``X`` is not 3-D with last dimension 3, has fewer than ``min_points`` points per
+        cloud, is empty, or contains NaN/inf.
+    TypeError
+        If it cannot be converted to a numeric array.
+    """
+    try:
+        A = np.asarray(X, dtype=np.float32)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name} must be a numeric array of shape (n, m, 3); received {type(X).__name__}") from exc
+    if A.ndim != 3 or A.shape[2] != 3:
+        raise ValueError(f"{name} must have shape (n_clouds, n_points, 3); received shape {A.shape}")
+    if A.shape[0] < 1:
+        raise ValueError(f"{name} must hold at least one cloud; received shape {A.shape}")
+    if A.shape[1] < min_points:
+        raise ValueError(f"{name} needs at least {min_points} points per cloud; received {A.shape[1]}")
+    if not np.all(np.isfinite(A)):
+        bad = int(np.sum(~np.all(np.isfinite(A), axis=(1, 2))))
+        raise ValueError(f"{name} must be finite; {bad} cloud(s) contain NaN or inf")
+    return A
+
+
+@contextlib.contextmanager
+def seeded_torch(seed: int):
+    """Run a block with torch's global RNG forked and seeded, deterministic algorithms on.
+
+    The global RNG state and the deterministic-algorithms flag are restored afterwards.
+    """
+    import torch
+
+    prev = torch.are_deterministic_algorithms_enabled()
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(int(seed))
+        torch.use_deterministic_algorithms(True)
+        try:
+            yield
+        finally:
+            torch.use_deterministic_algorithms(prev)
+
+
+def _build_module(config: XAVTNetConfig, n_classes: int):
+    import torch
+    from torch import nn
+
+    def mlp(widths, d_in):
+        layers = []
+        for w in widths:
+            layers += [nn.Conv1d(d_in, int(w), 1), nn.BatchNorm1d(int(w)), nn.ReLU()]
+            d_in = int(w)
+        return nn.Sequential(*layers), d_in
+
+    class TNet(nn.Module):
+        """PointNet transform net predicting a k x k matrix (initialised at the identity)."""
+
+        def __init__(self, k):
+            super().__init__()
+            self.k = k
+            self.mlp, d = mlp(config.tnet_mlp, k)
+            fcs = []
+            for w in config.tnet_fc:
+                fcs += [nn.Linear(d, int(w)), nn.BatchNorm1d(int(w)), nn.ReLU()]
+                d = int(w)
+            self.fc = nn.Sequential(*fcs)
+            self.out = nn.Linear(d, k * k)
+            nn.init.zeros_(self.out.weight)
+            nn.init.zeros_(self.out.bias)
+
+        def forward(self, x):  # x (B, k, m)
+            h = self.mlp(x).max(dim=2).values
+            A = self.out(self.fc(h)).view(-1, self.k, self.k)
+            return A + torch.eye(self.k, dtype=x.dtype)
+
+    class PointNetFeatures(nn.Module):
+        def __init__(self):
+            super().__init__()
+            self.tnet_in = TNet(3) if config.input_transform else None
+            self.mlp1, d = mlp(config.point_mlp1, 3)
+            self.tnet_feat = TNet(d) if config.feature_transform else None
+            self.mlp2, d = mlp(config.point_mlp2, d)
+            self.out_dim = d
+
+        def forward(self, x):  # x (B, m, 3)
+            x = x.transpose(1, 2)
+            if self.tnet_in is not None:
+                x = torch.bmm(self.tnet_in(x).transpose(1, 2), x)
+            x = self.mlp1(x)
+            A = None
+            if self.tnet_feat is not None:
+                A = self.tnet_feat(x)
+                x = torch.bmm(A.transpose(1, 2), x)
+            x = self.mlp2(x).max(dim=2).values
+            return x, A
+
+    class Head(nn.Module):
+        """fc1 -> BN -> ReLU, fc2 -> BN -> ReLU -> dropout, fc3 (the mapping G_vt of §II-C)."""
+
+        def __init__(self, d):
+            super().__init__()
+            self.fc1 = nn.Sequential(nn.Linear(d, config.fc1), nn.BatchNorm1d(config.fc1), nn.ReLU())
+            self.fc2 = nn.Sequential(nn.Linear(config.fc1, config.fc2), nn.BatchNorm1d(config.fc2), nn.ReLU())
+            self.dropout = nn.Dropout(config.dropout)
+            self.fc3 = nn.Linear(config.fc2, n_classes)
+
+        def forward(self, g):
+            h1 = self.fc1(g)
+            h2 = self.fc2(h1)
+            return h1, h2, self.fc3(self.dropout(h2))
+
+    class Net(nn.Module):
+        def __init__(self):
+            super().__init__()
+            self.features = PointNetFeatures()
+            self.head = Head(self.features.out_dim)
+
+        def forward(self, x):
+            g, _ = self.features(x * config.input_scale)
+            return self.head(g)[2]
+
+    return Net()
+
+
+class XAVTNet:
+    """Factory for the torch module (``XAVTNet.build(config, n_classes, seed)``).
+
+    The module's ``forward(x)`` takes a float tensor ``(B, m, 3)`` in metres and returns logits
+    ``(B, k)``; ``module.features(x * scale)`` returns ``(global_feature (B, d), A)`` and
+    ``module.head(g)`` returns ``(fc1, fc2, logits)``.
+    """
+
+    @staticmethod
+    def build(config: XAVTNetConfig, n_classes: int, seed: int):
+        if isinstance(n_classes, bool) or not isinstance(n_classes, (int, np.integer)) or n_classes < 2:
+            raise ValueError(f"n_classes must be an integer >= 2; received {n_classes!r}")
+        with seeded_torch(seed):
+            return _build_module(config, int(n_classes))
+
+
+def _orthogonality(A):
+    import torch
+
+    if A is None:
+        return 0.0
+    eye = torch.eye(A.shape[1], dtype=A.dtype)
+    return ((torch.bmm(A, A.transpose(1, 2)) - eye) ** 2).sum(dim=(1, 2)).mean()
+
+
+class XAVTNetClassifier:
+    """xAVTNet as a scikit-learn style estimator (fit / predict_proba / predict).
+
+    Parameters
+    ----------
+    config : XAVTNetConfig, optional
+        Widths (default :meth:`XAVTNetConfig.small`).
+    epochs : int
+        Passes over the training set per :meth:`fit` call.
+    batch_size : int
+    lr : float
+        Adam learning rate (paper 1e-3).
+    feature_transform_weight : float
+        Weight of PointNet's orthogonality penalty on the feature transform (Qi et al.: 1e-3).
+    min_points : int
+        Clouds with fewer points are rejected.
+    rng : None, int or numpy Generator
+        Seeds the weights, the batch order and dropout (resolved in :meth:`fit`).
+
+    Attributes
+    ----------
+    module_ : torch.nn.Module
+    classes_ : ndarray of shape (k,)
+    loss_curve_ : list of float
+        Mean training loss per epoch (all :meth:`fit` / :meth:`partial_fit` calls).
+    """
+
+    def __init__(self, config: XAVTNetConfig | None = None, *, epochs: int = 10, batch_size: int = 32,
+                 lr: float = 1e-3, feature_transform_weight: float = 1e-3, min_points: int = 16, rng=None):
+        self.config = config
+        self.epochs = epochs
+        self.batch_size = batch_size
+        self.lr = lr
+        self.feature_transform_weight = feature_transform_weight
+        self.min_points = min_points
+        self.rng = rng
+
+    # -- helpers --------------------------------------------------------------------------------
+    def _check_fitted(self):
+        if not hasattr(self, "module_"):
+            from sklearn.exceptions import NotFittedError
+
+            raise NotFittedError("XAVTNetClassifier is not fitted yet; call fit first")
+
+    def _seed(self) -> int:
+        return int(self._rng_.integers(2**62))
+
+    def _encode(self, y) -> np.ndarray:
+        y = np.asarray(y)
+        if y.ndim != 1:
+            raise ValueError(f"y must be 1-D; received shape {y.shape}")
+        idx = np.searchsorted(self.classes_, y)
+        if np.any(idx >= len(self.classes_)) or np.any(self.classes_[np.minimum(idx, len(self.classes_) - 1)] != y):
+            raise ValueError("y contains labels not seen in the first fit")
+        return idx
+
+    # -- training -------------------------------------------------------------------------------
+    def fit(self, X, y, *, classes=None):
+        """Build fresh weights and train ``epochs`` epochs with cross-entropy.
+
+        Parameters
+        ----------
+        X : array_like of shape (n, m, 3)
+            Point clouds, m.
+        y : array_like of shape (n,)
+            Labels.
+        classes : array_like, optional
+            All labels (default: those in ``y``); needed when ``y`` misses some classes.
+        """
+        for name in ("epochs", "batch_size", "min_points"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
+                raise ValueError(f"{name} must be a positive integer; received {v!r}")
+        if not (np.isfinite(self.lr) and self.lr > 0):
+            raise ValueError(f"lr must be positive; received {self.lr}")
+        X = check_point_clouds(X, min_points=self.min_points)
+        y = np.asarray(y)
+        if y.shape != (X.shape[0],):
+            raise ValueError(f"y must have shape ({X.shape[0]},); received {y.shape}")
+        self.classes_ = np.unique(y if classes is None else np.asarray(classes))
+        if len(self.classes_) < 2:
+            raise ValueError(f"need at least two classes; received {self.classes_}")
+        self.config_ = self.config or XAVTNetConfig.small()
+        self._rng_ = check_rng(self.rng)
+        self.module_ = XAVTNet.build(self.config_, len(self.classes_), self._seed())
+        import torch
+
+        self.optimizer_ = torch.optim.Adam(self.module_.parameters(), lr=self.lr)
+        self.loss_curve_ = []
+        self.n_epochs_ = 0
+        return self._train(X, self._encode(y), self.epochs)
+
+    def partial_fit(self, X, y, *, epochs: int | None = None):
+        """Continue training the fitted network (same optimiser state) on ``X, y``."""
+        self._check_fitted()
+        X = check_point_clouds(X, min_points=self.min_points)
+        y = np.asarray(y)
+        if y.shape != (X.shape[0],):
+            raise ValueError(f"y must have shape ({X.shape[0]},); received {y.shape}")
+        return self._train(X, self._encode(y), self.epochs if epochs is None else int(epochs))
+
+    def _train(self, X, yi, epochs):
+        import torch
+
+        net, opt = self.module_, self.optimizer_
+        w = float(self.feature_transform_weight)
+        Xt, yt = torch.from_numpy(X), torch.from_numpy(yi.astype(np.int64))
+        n = X.shape[0]
+        bs = int(self.batch_size)
+        with seeded_torch(self._seed()):
+            net.train()
+            for _ in range(int(epochs)):
+                order = self._rng_.permutation(n)
+                # BatchNorm needs two samples per batch: fold a trailing singleton into the previous one
+                starts = list(range(0, n, bs))
+                if len(starts) > 1 and n - starts[-1] < 2:
+                    starts.pop()
+                total = 0.0
+                for k, s in enumerate(starts):
+                    e = starts[k + 1] if k + 1 < len(starts) else n
+                    b = order[s:e]
+                    if len(b) < 2:
+                        continue
+                    g, A = net.features(Xt[b] * self.config_.input_scale)
+                    logits = net.head(g)[2]
+                    loss = torch.nn.functional.cross_entropy(logits, yt[b]) + w * _orthogonality(A)
+                    opt.zero_grad()
+                    loss.backward()
+                    opt.step()
+                    total += float(loss.detach()) * len(b)
+                self.loss_curve_.append(total / n)
+                self.n_epochs_ += 1
+        return self
+
+    # -- inference ------------------------------------------------------------------------------
+    def _forward_eval(self, X, batch=512):
+        import torch
+
+        self._check_fitted()
+        X = check_point_clouds(X, min_points=self.min_points)
+        net = self.module_
+        net.eval()
+        outs = []
+        with torch.no_grad():
+            for s in range(0, X.shape[0], batch):
+                g, _ = net.features(torch.from_numpy(X[s:s + batch]) * self.config_.input_scale)
+                outs.append(g)
+        return torch.cat(outs)
+
+    def global_features(self, X) -> np.ndarray:
+        """PointNet's global feature of each cloud (eval mode), shape (n, d)."""
+        return self._forward_eval(X).numpy()
+
+    def head_outputs(self, G) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(fc1, fc2, logits)`` of global features ``G`` (n, d), eval mode."""
+        import torch
+
+        self._check_fitted()
+        net = self.module_
+        net.eval()
+        with torch.no_grad():
+            h1, h2, z = net.head(torch.as_tensor(np.asarray(G, dtype=np.float32)))
+        return h1.numpy(), h2.numpy(), z.numpy()
+
+    def predict_proba(self, X) -> np.ndarray:
+        """Softmax class probabilities, shape (n, k) (dropout off)."""
+        import torch
+
+        g = self._forward_eval(X)
+        self.module_.eval()
+        with torch.no_grad():
+            return torch.softmax(self.module_.head(g)[2], dim=1).numpy().astype(float)
+
+    def predict(self, X) -> np.ndarray:
+        self._check_fitted()
+        return self.classes_[np.argmax(self.predict_proba(X), axis=1)]
+
+    def score(self, X, y) -> float:
+        return float(np.mean(self.predict(X) == np.asarray(y)))
+
+    def mc_dropout_proba(self, X, n_passes: int = 20) -> np.ndarray:
+        """``T = n_passes`` stochastic passes with dropout on (batch norm in eval mode), Eq. 3.
+
+        Returns
+        -------
+        ndarray of shape (T, n, k)
+            Softmax probabilities of each pass; their mean is Eq. 3's ``p(y | x_u)``.
+        """
+        import torch
+
+        if isinstance(n_passes, bool) or not isinstance(n_passes, (int, np.integer)) or n_passes < 1:
+            raise ValueError(f"n_passes must be a positive integer; received {n_passes!r}")
+        g = self._forward_eval(X)
+        head = self.module_.head
+        head.eval()
+        head.dropout.train()
+        out = []
+        with seeded_torch(self._seed()), torch.no_grad():
+            for _ in range(int(n_passes)):
+                out.append(torch.softmax(head(g)[2], dim=1))
+        head.dropout.eval()
+        return torch.stack(out).numpy().astype(float)
+
+    def copy(self) -> XAVTNetClassifier:
+        """A deep copy of the fitted estimator (weights, optimiser, generator state)."""
+        return copy.deepcopy(self)
+
+    # -- unsupervised domain adaptation (§II-C) -------------------------------------------------
+    def adapt(self, X_source, y_source, X_target, *, loss=None, epochs: int = 10, batch_size: int | None = None,
+              lr: float | None = None):
+        """Adapt the fc layers to unlabelled target clouds with VTLoss (murali-xavtnet Eq. 8).
+
+        PointNet is frozen (its layers in eval mode, as in §II-C), so its global features are
+        computed once for both domains; fc1–fc3 are trained by Adam on ``loss`` with one source
+        batch (labelled) and one equally large target batch (unlabelled, drawn in a fresh random
+        order each epoch, cycled) per step, passed together through the shared fc layers (the
+        paper's "two streams" share weights; batch norm sees the pooled batch).
+
+        Parameters
+        ----------
+        X_source : array_like of shape (n_s, m, 3)
+        y_source : array_like of shape (n_s,)
+        X_target : array_like of shape (n_t, m_t, 3)
+            Target (tactile) clouds; no labels.
+        loss : VTLoss, optional
+            Default ``VTLoss()`` (alpha = beta = lambda = 10, both layers).
+        epochs : int
+            Passes over the source set.
+        batch_size, lr : optional
+            Default to the estimator's.
+
+        Returns
+        -------
+        XAVTNetClassifier
+            A new fitted estimator (this one is unchanged) with ``adapt_curve_`` (mean loss per
+            epoch) and ``adapt_parts_`` (mean of each loss term per epoch).
+        """
+        import torch
+
+        from .losses import VTLoss
+
+        self._check_fitted()
+        if isinstance(epochs, bool) or not isinstance(epochs, (int, np.integer)) or epochs < 1:
+            raise ValueError(f"epochs must be a positive integer; received {epochs!r}")
+        loss = loss or VTLoss()
+        new = self.copy()
+        Xs = check_point_clouds(X_source, min_points=self.min_points, name="X_source")
+        Xt = check_point_clouds(X_target, min_points=self.min_points, name="X_target")
+        ys = new._encode(np.asarray(y_source))
+        if ys.shape != (Xs.shape[0],):
+            raise ValueError(f"y_source must have shape ({Xs.shape[0]},); received {ys.shape}")
+        if Xt.shape[0] < 2:
+            raise ValueError(f"X_target needs at least 2 clouds; received {Xt.shape[0]}")
+        Gs, Gt = new._forward_eval(Xs), new._forward_eval(Xt)
+        yt = torch.from_numpy(ys.astype(np.int64))
+        head = new.module_.head
+        opt = torch.optim.Adam(head.parameters(), lr=float(lr or self.lr))
+        bs = int(batch_size or self.batch_size)
+        ns, nt = Gs.shape[0], Gt.shape[0]
+        new.adapt_curve_, new.adapt_parts_ = [], []
+        with seeded_torch(new._seed()):
+            head.train()
+            for _ in range(int(epochs)):
+                order = new._rng_.permutation(ns)
+                t_order = np.concatenate([new._rng_.permutation(nt) for _ in range(int(np.ceil(ns / nt)) + 1)])
+                total, parts_sum, count = 0.0, {}, 0
+                for k, s in enumerate(range(0, ns, bs)):
+                    b = order[s:s + bs]
+                    if len(b) < 2:
+                        continue
+                    bt = t_order[s:s + len(b)]
+                    h1, h2, z = head(torch.cat([Gs[b], Gt[bt]]))
+                    n_b = len(b)
+                    value, parts = loss(z[:n_b], yt[b], {"fc1": h1[:n_b], "fc2": h2[:n_b]},
+                                        {"fc1": h1[n_b:], "fc2": h2[n_b:]})
+                    opt.zero_grad()
+                    value.backward()
+                    opt.step()
+                    total += float(value.detach())
+                    count += 1
+                    for key, v in parts.items():
+                        parts_sum[key] = parts_sum.get(key, 0.0) + v
+                new.adapt_curve_.append(total / max(count, 1))
+                new.adapt_parts_.append({k: v / max(count, 1) for k, v in parts_sum.items()})
+        head.eval()
+        return new

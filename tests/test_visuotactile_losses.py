@@ -1,0 +1,76 @@
+"""visuotactile.losses: MK-MMD (Eq. 5-6), CORAL (Eq. 7), VTLoss (Eq. 8)."""
+
+import itertools
+
+import numpy as np
+import pytest
+import torch
+
+from tactile_lib.visuotactile.losses import CORALLoss, MKMMDLoss, VTLoss
+
+
+def _x(n=64, d=5, seed=0):
+    return torch.from_numpy(np.random.default_rng(seed).normal(size=(n, d)))
+
+
+def test_mmd_of_sample_with_itself_is_zero():
+    x = _x()
+    assert float(MKMMDLoss()(x, x)) == pytest.approx(0.0, abs=1e-10)
+
+
+def test_mmd_grows_with_mean_shift():
+    x, y = _x(seed=0), _x(seed=1)
+    vals = [float(MKMMDLoss()(x, y + s)) for s in (0.0, 0.5, 1.0, 2.0)]
+    assert vals[0] < 0.05
+    assert all(a < b for a, b in itertools.pairwise(vals))
+
+
+def test_mmd_by_hand_single_kernel():
+    x = torch.tensor([[0.0], [1.0]], dtype=torch.float64)
+    y = torch.tensor([[2.0], [3.0]], dtype=torch.float64)
+    k = lambda a, b: np.exp(-(a - b) ** 2 / 1.0)
+    kxx = (k(0, 0) + k(1, 1) + 2 * k(0, 1)) / 4
+    kyy = kxx
+    kxy = (k(0, 2) + k(0, 3) + k(1, 2) + k(1, 3)) / 4
+    assert float(MKMMDLoss(bandwidths=(1.0,))(x, y)) == pytest.approx(kxx + kyy - 2 * kxy)
+
+
+def test_coral_zero_for_equal_covariance_and_mean_shift_invariant():
+    x = _x(d=4)
+    assert float(CORALLoss()(x, x + 3.0)) == pytest.approx(0.0, abs=1e-12)
+    y = _x(d=4, seed=2) * 2.0
+    c = float(CORALLoss()(x, y))
+    assert c > 0
+    assert float(CORALLoss()(x + 1.0, y - 5.0)) == pytest.approx(c, rel=1e-9)
+
+
+def test_coral_matches_formula():
+    x, y = _x(d=3).numpy(), (_x(d=3, seed=5) * 1.5).numpy()
+    expect = np.sum((np.cov(x.T) - np.cov(y.T)) ** 2) / (4 * 9)
+    assert float(CORALLoss()(torch.from_numpy(x), torch.from_numpy(y))) == pytest.approx(expect)
+
+
+def test_vtloss_terms_and_ablations():
+    torch.manual_seed(0)
+    logits = torch.randn(8, 3)
+    y = torch.tensor([0, 1, 2, 0, 1, 2, 0, 1])
+    fs = {"fc1": _x(8, 6), "fc2": _x(8, 4, 1)}
+    ft = {"fc1": _x(8, 6, 2) + 1, "fc2": _x(8, 4, 3)}
+    total, parts = VTLoss()(logits, y, fs, ft)
+    assert set(parts) == {"ce", "mmd_fc1", "mmd_fc2", "coral_fc1", "coral_fc2"}
+    assert float(total) == pytest.approx(10 * sum(parts.values()), rel=1e-6)
+    _, p1 = VTLoss(layers=("fc1",), use_coral=False)(logits, y, fs, ft)
+    assert set(p1) == {"ce", "mmd_fc1"}
+
+
+def test_bad_inputs():
+    with pytest.raises(ValueError, match="same feature dimension"):
+        MKMMDLoss()(_x(d=3), _x(d=4))
+    with pytest.raises(ValueError, match="at least 2"):
+        CORALLoss()(_x(n=1), _x())
+    with pytest.raises(TypeError, match="torch tensors"):
+        CORALLoss()(np.zeros((3, 2)), _x(d=2))
+    with pytest.raises(ValueError, match="finite"):
+        MKMMDLoss()(_x() * np.nan, _x())
+    with pytest.raises(ValueError, match="layers"):
+        VTLoss(layers=("fc3",))
