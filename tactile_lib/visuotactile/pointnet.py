@@ -8,9 +8,9 @@ and cross-entropy (plus PointNet's feature-transform orthogonality penalty, weig
 Qi et al.). The transform nets follow PointNet: point MLP 64-128-1024, max pooling, fc 512-256,
 a k x k matrix initialised at the identity.
 
-The default scale (:meth:`XAVTNetConfig.small`) keeps the same layers and shrinks their widths
-(global feature 256, fc1 128, fc2 64; transform nets 32-64-256 / 128-64) so a notebook trains on
-two CPU cores within its time budget; the clouds shrink too (the experiment's choice, 256 points).
+The default scale (:meth:`XAVTNetConfig.small`) keeps the structure and shrinks the layers
+(global feature 128, fc1 128, fc2 64; transform nets 32-128 / 64) so a notebook trains on two
+CPU cores within its time budget; the clouds shrink too (the experiment's choice, 128 points).
 
 Inputs are batches of clouds ``(n, m, 3)`` in metres, world frame with the object's bounding-box
 centre on the z-axis (known a priori, §II-D); they are multiplied by ``input_scale`` (10 per m:
@@ -93,9 +93,12 @@ class XAVTNetConfig:
 
     @classmethod
     def small(cls) -> XAVTNetConfig:
-        """Default-scale widths: the same layers, a quarter of the paper's widths."""
-        return cls(point_mlp1=(32, 32), point_mlp2=(32, 64, 256), tnet_mlp=(32, 64, 256), tnet_fc=(128, 64),
-                   fc1=128, fc2=64)
+        """Default-scale widths: the same structure (both transform nets, shared point MLPs, max
+        pooling, fc1 / fc2 with dropout / fc3) with fewer, narrower layers: point MLPs 32 and
+        32-128 (global feature 128), transform nets 32-128 / 64, fc1 128, fc2 64. One training
+        step on 32 clouds of 128 points takes about 20 ms on two CPU cores (paper widths at 1024
+        points: see ``tactile-workbook bench``)."""
+        return cls(point_mlp1=(32,), point_mlp2=(32, 128), tnet_mlp=(32, 128), tnet_fc=(64,), fc1=128, fc2=64)
 
     @classmethod
     def tiny(cls) -> XAVTNetConfig:

@@ -1,0 +1,59 @@
+"""Chapter 08 benchmarks (``tactile-workbook bench``): one xAVTNet training step at default and at
+paper widths, and the paper-scale cost extrapolated from it; one guarded touch; one camera view."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import BenchResult, timeit
+
+__all__ = ["benchmarks"]
+
+
+def _step_time(config, n_points: int, repeat: int) -> float:
+    from ..visuotactile.pointnet import XAVTNetClassifier
+
+    rng = np.random.default_rng(0)
+    X = (rng.normal(size=(32, n_points, 3)) * 0.05).astype(np.float32)
+    y = np.arange(32) % 12
+    clf = XAVTNetClassifier(config, epochs=1, batch_size=32, rng=0).fit(X, y)      # warm-up
+    return timeit(lambda: clf.partial_fit(X, y, epochs=1), repeat=repeat)
+
+
+def benchmarks(quick: bool) -> list[BenchResult]:
+    """Training-step times (batch 32), the extrapolated paper-scale training cost, touch and view times."""
+    from ..experiments.xavtnet import XAVTNetScenario
+    from ..visuotactile.pointnet import XAVTNetConfig
+
+    rep = 2 if quick else 5
+    out = []
+    t_small = _step_time(XAVTNetConfig.small(), 128, rep)
+    out.append(BenchResult("xAVTNet training step, default widths, 32 clouds x 128 points", t_small * 1e3, "ms",
+                           50.0, False, "default scale"))
+    t_paper = _step_time(XAVTNetConfig.paper(), 1024, 1 if quick else 3)
+    out.append(BenchResult("xAVTNet training step, paper widths, 32 clouds x 1024 points", t_paper * 1e3, "ms",
+                           1000.0, False, "paper architecture; 1 s per step keeps paper scale within a day"))
+    sc = XAVTNetScenario.paper()
+    steps_full = sc.epochs * 6000 / 32
+    n_rounds = (6000 - sc.al_initial) // sc.al_kappa
+    labels = sum(sc.al_initial + k * sc.al_kappa for k in range(1, n_rounds + 1))
+    steps_al = sc.epochs * sc.al_initial / 32 + sc.al_epochs * labels / 32
+    total_h = t_paper * (steps_full + 2 * steps_al) / 3600
+    out.append(BenchResult("paper scale: full training + active and random curves, one seed (extrapolated)",
+                           total_h, "h", 24.0, False,
+                           f"{steps_full:.0f} + 2 x {steps_al:.0f} steps at the paper-width step time"))
+    from ..sim.household import build_household_scene
+    from ..sim.touch import guarded_touch
+
+    with build_household_scene("mug") as scene:
+        top = scene.aabb[1][2]
+        t_touch = timeit(lambda: guarded_touch(scene, [0.0, 0.0, top + 0.05], [0, 0, -1], rng=0), repeat=rep,
+                         number=20)
+        from ..sim.camera import capture_cloud
+
+        t_view = timeit(lambda: capture_cloud(scene, [0.4, 0.2, 0.4], rng=0), repeat=rep)
+    out.append(BenchResult("guarded touch, 30 taxels (rayTestBatch)", t_touch * 1e3, "ms", 5.0, False,
+                           "issue: milliseconds"))
+    out.append(BenchResult("camera view 320 x 288 -> processed cloud", t_view * 1e3, "ms", 100.0, False,
+                           "12 objects x 155 views in about 3 min"))
+    return out

@@ -1,0 +1,670 @@
+"""Chapter 08's scenarios: visuo-tactile cross-modal transfer (murali-xavtnet §II-B, §II-C, §III).
+
+* :func:`generate_dataset` — visual clouds from hemisphere viewpoints (``sim.camera``) and tactile
+  clouds from random guarded touches (``sim.touch``) of the twelve objects (``sim.household``);
+  the committed ``datasets/murali_xavtnet`` is this at default scale (:func:`load_data`);
+* :func:`prepare_splits` — z-rotation augmentation, train-pool / test splits by *base* cloud (the
+  rotated copies of one view or touch cloud never straddle a split), resampling to the network's
+  point count;
+* :func:`active_learning_curve` — MC-dropout top-kappa queries vs random queries (Eq. 3–4, Fig. 5a,
+  Table I);
+* :func:`adaptation_study` — no adaptation, MMD, CORAL, VTLoss on fc1, on fc2, on both (Table II),
+  the tactile confusion matrix (Table III);
+* :func:`classical_baseline` — a hand-crafted global shape descriptor, subspace alignment,
+  1-NN and SVM, in the spirit of CLUE + GFK (Table IV);
+* :func:`xavtnet_repetition` — one seed of all of it, for ``run_repetitions``.
+
+Reductions at default scale (each stated in :class:`XAVTNetScenario`): 50 views per object
+(paper: 9300 clouds in all), 128 points per visual cloud for the network (paper 1024), the small
+network widths (:meth:`XAVTNetConfig.small`), 8 epochs; paper scale restores the paper's sizes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, replace
+
+import numpy as np
+
+from ..runtime import SCALE, check_rng, resolve_scale
+from ..visuotactile.active import predictive_entropy, query_random, query_top_kappa
+from ..visuotactile.losses import VTLoss
+from ..visuotactile.pointnet import XAVTNetClassifier, XAVTNetConfig
+
+__all__ = [
+    "ADAPTATION_METHODS",
+    "DATASET_NAME",
+    "PAPER_TABLE_I",
+    "PAPER_TABLE_II",
+    "XAVTNetData",
+    "XAVTNetScenario",
+    "XAVTNetSplits",
+    "active_learning_curve",
+    "active_learning_summary",
+    "adaptation_study",
+    "adaptation_summary",
+    "classical_baseline",
+    "confusion",
+    "fc2_embedding",
+    "fewer_labels",
+    "generate_dataset",
+    "labels_to_reach",
+    "load_data",
+    "mean_interval",
+    "paired_gain",
+    "prepare_splits",
+    "rotate_z",
+    "save_data",
+    "shape_descriptor",
+    "train_source_model",
+    "xavtnet_repetition",
+]
+
+DATASET_NAME = "murali_xavtnet"
+
+
+@dataclass(frozen=True)
+class XAVTNetScenario:
+    """Sizes of the chapter's experiment (defaults: default scale; :meth:`paper` for the paper's).
+
+    Attributes
+    ----------
+    views_per_object : int
+        Base visual views per object (default 50; paper 155, x 5 z-rotations ≈ 9300 clouds).
+    stored_points : int
+        Points per stored visual cloud (random subsample of the processed view).
+    network_points : int
+        Points per cloud fed to the network (paper 1024; default 128).
+    test_views_per_object : int
+        Base views per object held out as the visual test set (the rest is the pool D_u).
+    visual_rotations : int
+        z-rotated copies of each pool view (paper: augmentation by random z-rotations).
+    touch_clouds_per_object : int
+        Base tactile clouds per object (paper 10).
+    tactile_points : (int, int)
+        Range of points per tactile cloud (paper 30–80).
+    tactile_rotations : int
+        z-rotated copies of each base tactile cloud (paper: 10 → 100 per object).
+    tactile_test_clouds : int
+        Base tactile clouds per object held out for testing (2 of 10: 960 / 240 clouds, the
+        paper's 900 / 300 split by base cloud).
+    network : XAVTNetConfig
+    epochs : int
+        Epochs of the fully trained source network.
+    batch_size : int
+    al_initial, al_kappa : int
+        Initial labels and queries per round (paper 1500, 500; default 96, 96).
+    al_epochs : int
+        Epochs of continued training after each round's queries.
+    al_max_labels : int, optional
+        Stop the curves at this many labels (default: the whole pool).
+    mc_passes : int
+        MC-dropout passes T (Eq. 3).
+    adapt_epochs : int
+        Epochs of VTLoss adaptation over the source set.
+    adapt_batch : int
+        Source (and target) batch size for adaptation.
+    """
+
+    views_per_object: int = 50
+    stored_points: int = 256
+    network_points: int = 128
+    test_views_per_object: int = 15
+    visual_rotations: int = 2
+    touch_clouds_per_object: int = 10
+    tactile_points: tuple = (30, 80)
+    tactile_rotations: int = 10
+    tactile_test_clouds: int = 2
+    network: XAVTNetConfig = field(default_factory=XAVTNetConfig.small)
+    epochs: int = 8
+    batch_size: int = 32
+    al_initial: int = 96
+    al_kappa: int = 96
+    al_epochs: int = 2
+    al_max_labels: int | None = None
+    mc_passes: int = 10
+    adapt_epochs: int = 6
+    adapt_batch: int = 64
+
+    @classmethod
+    def paper(cls) -> XAVTNetScenario:
+        """The paper's sizes (6000-cloud pool, 1800 test, 1024 points, full widths, 1500 + 500 k)."""
+        return cls(views_per_object=155, stored_points=1024, network_points=1024, test_views_per_object=30,
+                   visual_rotations=5, network=XAVTNetConfig.paper(), epochs=30, al_initial=1500, al_kappa=500,
+                   al_epochs=5, mc_passes=20, adapt_epochs=20)
+
+    @classmethod
+    def for_scale(cls, scale: str | None = None) -> XAVTNetScenario:
+        return cls.paper() if resolve_scale(scale or SCALE) == "paper" else cls()
+
+
+# --------------------------------------------------------------------------------------------
+# simulation → dataset
+# --------------------------------------------------------------------------------------------
+
+def rotate_z(clouds, angles) -> np.ndarray:
+    """Rotate clouds ``(n, m, 3)`` about the world z-axis by ``angles`` (n,) rad."""
+    X = np.asarray(clouds)
+    a = np.asarray(angles, dtype=float)
+    if X.ndim != 3 or X.shape[2] != 3 or a.shape != (X.shape[0],):
+        raise ValueError(f"need clouds (n, m, 3) and angles (n,); received {X.shape} and {a.shape}")
+    c, s = np.cos(a)[:, None], np.sin(a)[:, None]
+    out = X.copy()
+    out[..., 0] = c * X[..., 0] - s * X[..., 1]
+    out[..., 1] = s * X[..., 0] + c * X[..., 1]
+    return out
+
+
+def _visual_clouds(scene, n_views, m, rng):
+    from ..sim.camera import capture_cloud, sample_hemisphere_viewpoints, subsample
+
+    clouds, poses = [], []
+    while len(clouds) < n_views:
+        for p in sample_hemisphere_viewpoints(scene.centroid, n_views - len(clouds), rng):
+            v = capture_cloud(scene, p, rng=rng)
+            if v.points.shape[0] < 32:      # a view that lost the object (e.g. all grazing): retake
+                continue
+            clouds.append(subsample(v.points, m, rng))
+            poses.append(np.concatenate([v.position, v.rotation.ravel()]))
+    return np.stack(clouds), np.stack(poses)
+
+
+def _tactile_clouds(scene, n_clouds, points_range, rng, max_touches=400):
+    from ..sim.touch import guarded_touch, sample_bbox_touch
+
+    lo_n, hi_n = points_range
+    clouds, counts, touches = [], [], []
+    for _ in range(n_clouds):
+        target = int(rng.integers(lo_n, hi_n + 1))
+        pts, k = [], 0
+        while sum(len(p) for p in pts) < target and k < max_touches:
+            o, d, _ = sample_bbox_touch(scene.aabb, rng)
+            r = guarded_touch(scene, o, d, rng=rng)
+            k += 1
+            if len(r.points):
+                pts.append(r.points)
+        P = np.concatenate(pts) if pts else np.zeros((0, 3))
+        if P.shape[0] > target:
+            P = P[rng.choice(P.shape[0], target, replace=False)]
+        pad = np.full((hi_n, 3), 0.0)
+        pad[: P.shape[0]] = P
+        clouds.append(pad)
+        counts.append(P.shape[0])
+        touches.append(k)
+    return np.stack(clouds), np.asarray(counts), np.asarray(touches)
+
+
+def generate_dataset(scenario: XAVTNetScenario | None = None, rng=None) -> dict[str, np.ndarray]:
+    """Simulate the visual and tactile clouds of the twelve objects.
+
+    Returns
+    -------
+    dict of ndarray
+        ``visual`` (12 * views, stored_points, 3) float32 world points, m; ``visual_label``;
+        ``camera`` (n, 12): camera position and row-major R_view; ``tactile`` (12 * clouds,
+        max_points, 3) zero-padded; ``tactile_count`` points per tactile cloud;
+        ``tactile_touches`` touches it took; ``tactile_label``; ``names`` object names.
+    """
+    from ..sim.household import HOUSEHOLD_OBJECTS, build_household_scene
+
+    sc = scenario or XAVTNetScenario()
+    g = check_rng(rng)
+    V, Vl, C, T, Tl, Tc, Tk = [], [], [], [], [], [], []
+    for i, obj in enumerate(HOUSEHOLD_OBJECTS):
+        with build_household_scene(obj, rng=g) as scene:
+            clouds, poses = _visual_clouds(scene, sc.views_per_object, sc.stored_points, g)
+            tc, cnt, k = _tactile_clouds(scene, sc.touch_clouds_per_object, sc.tactile_points, g)
+        V.append(clouds)
+        C.append(poses)
+        Vl.append(np.full(len(clouds), i))
+        T.append(tc)
+        Tc.append(cnt)
+        Tk.append(k)
+        Tl.append(np.full(len(tc), i))
+    return {
+        "visual": np.concatenate(V).astype(np.float32),
+        "visual_label": np.concatenate(Vl).astype(np.int16),
+        "camera": np.concatenate(C).astype(np.float32),
+        "tactile": np.concatenate(T).astype(np.float32),
+        "tactile_count": np.concatenate(Tc).astype(np.int16),
+        "tactile_touches": np.concatenate(Tk).astype(np.int16),
+        "tactile_label": np.concatenate(Tl).astype(np.int16),
+        "names": np.array([o.name for o in HOUSEHOLD_OBJECTS]),
+    }
+
+
+@dataclass(frozen=True)
+class XAVTNetData:
+    """The simulated clouds (see :func:`generate_dataset` for the arrays)."""
+
+    arrays: dict
+    scenario: XAVTNetScenario
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(str(n) for n in self.arrays["names"])
+
+    def tactile_cloud(self, i: int) -> np.ndarray:
+        """Tactile cloud ``i`` without padding, shape (count_i, 3)."""
+        return self.arrays["tactile"][i, : int(self.arrays["tactile_count"][i])].astype(float)
+
+
+def save_data(arrays: dict, *, seed: int, scenario: XAVTNetScenario | None = None, folder=None):
+    """Write the dataset (float16 coordinates: 0.06 mm resolution at 0.25 m, below the camera noise)."""
+    from ..datasets import save_dataset
+
+    sc = scenario or XAVTNetScenario()
+    out = dict(arrays)
+    for k in ("visual", "tactile", "camera"):
+        out[k] = np.asarray(arrays[k], dtype=np.float16 if k != "camera" else np.float32)
+    params = {k: v for k, v in asdict(sc).items() if k in ("views_per_object", "stored_points",
+                                                           "touch_clouds_per_object", "tactile_points")}
+    return save_dataset(DATASET_NAME, out, seed=seed, params=params, folder=folder,
+                        description="murali-xavtnet chapter 08: visual clouds (hemisphere views, Azure-Kinect-like "
+                                    "depth noise) and tactile clouds (random guarded touches) of twelve household "
+                                    "objects, world frame, m")
+
+
+def load_data(scenario: XAVTNetScenario | None = None, *, rng=None, folder=None) -> XAVTNetData:
+    """The committed dataset when the scenario's simulation sizes match it, else a fresh simulation.
+
+    ``rng`` seeds the simulation when one is needed (default seed 8).
+    """
+    from ..datasets import DatasetError, load_dataset
+
+    sc = scenario or XAVTNetScenario()
+    try:
+        ds = load_dataset(DATASET_NAME, folder=folder)
+        p = ds.manifest["params"]
+        if (p["views_per_object"] == sc.views_per_object and p["stored_points"] == sc.stored_points
+                and p["touch_clouds_per_object"] == sc.touch_clouds_per_object
+                and tuple(p["tactile_points"]) == tuple(sc.tactile_points)):
+            arrays = {k: np.asarray(v) for k, v in ds.arrays.items()}
+            for k in ("visual", "tactile"):
+                arrays[k] = arrays[k].astype(np.float32)
+            return XAVTNetData(arrays, sc)
+    except (DatasetError, FileNotFoundError, KeyError):
+        pass
+    return XAVTNetData(generate_dataset(sc, 8 if rng is None else rng), sc)
+
+
+# --------------------------------------------------------------------------------------------
+# splits
+# --------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class XAVTNetSplits:
+    """Network-ready arrays (clouds ``(n, network_points, 3)`` float32, labels int)."""
+
+    pool_X: np.ndarray
+    pool_y: np.ndarray
+    test_X: np.ndarray
+    test_y: np.ndarray
+    tactile_adapt_X: np.ndarray
+    tactile_adapt_y: np.ndarray      # for evaluation and the confusion matrix only; never trained on
+    tactile_test_X: np.ndarray
+    tactile_test_y: np.ndarray
+
+
+def _resample(clouds, counts, m, rng):
+    out = np.empty((len(clouds), m, 3), dtype=np.float32)
+    for i, (c, n) in enumerate(zip(clouds, counts)):
+        n = int(n)
+        out[i] = c[rng.choice(n, size=m, replace=n < m)]
+    return out
+
+
+def prepare_splits(data: XAVTNetData, rng=None) -> XAVTNetSplits:
+    """Augment by random z-rotations, split by base cloud, resample to ``network_points``.
+
+    Visual: per object the last ``test_views_per_object`` views are the test set (one random
+    rotation each), the others the pool (``visual_rotations`` random rotations each). Tactile:
+    per object the last ``tactile_test_clouds`` base clouds are the test set; every base cloud
+    gets ``tactile_rotations`` random rotations; clouds of 30–80 points are resampled with
+    replacement to ``network_points`` (duplicates do not change PointNet's max pooling).
+    """
+    sc = data.scenario
+    g = check_rng(rng)
+    A = data.arrays
+    m = sc.network_points
+    vy = A["visual_label"].astype(int)
+    view_idx = np.concatenate([np.arange(np.sum(vy == c)) for c in np.unique(vy)])
+    per = sc.views_per_object
+    test = view_idx >= per - sc.test_views_per_object
+    Vn = A["visual"].shape[1]
+
+    def vis(idx, reps):
+        idx = np.repeat(idx, reps)
+        X = A["visual"][idx]
+        if Vn != m:
+            X = np.stack([x[g.choice(Vn, m, replace=Vn < m)] for x in X])
+        return rotate_z(X, g.uniform(0, 2 * np.pi, len(idx))).astype(np.float32), vy[idx]
+
+    pool_X, pool_y = vis(np.flatnonzero(~test), sc.visual_rotations)
+    test_X, test_y = vis(np.flatnonzero(test), 1)
+    ty = A["tactile_label"].astype(int)
+    cloud_idx = np.concatenate([np.arange(np.sum(ty == c)) for c in np.unique(ty)])
+    ttest = cloud_idx >= sc.touch_clouds_per_object - sc.tactile_test_clouds
+
+    def tac(idx):
+        idx = np.repeat(idx, sc.tactile_rotations)
+        X = _resample(A["tactile"][idx], A["tactile_count"][idx], m, g)
+        return rotate_z(X, g.uniform(0, 2 * np.pi, len(idx))).astype(np.float32), ty[idx]
+
+    ta_X, ta_y = tac(np.flatnonzero(~ttest))
+    tt_X, tt_y = tac(np.flatnonzero(ttest))
+    return XAVTNetSplits(pool_X, pool_y, test_X, test_y, ta_X, ta_y, tt_X, tt_y)
+
+
+# --------------------------------------------------------------------------------------------
+# learning
+# --------------------------------------------------------------------------------------------
+
+def _classifier(sc: XAVTNetScenario, rng, epochs=None) -> XAVTNetClassifier:
+    return XAVTNetClassifier(sc.network, epochs=sc.epochs if epochs is None else epochs,
+                             batch_size=sc.batch_size, min_points=16, rng=rng)
+
+
+def train_source_model(splits: XAVTNetSplits, scenario: XAVTNetScenario, rng=None) -> XAVTNetClassifier:
+    """xAVTNet trained on the whole labelled visual pool (the "fully trained network")."""
+    return _classifier(scenario, check_rng(rng)).fit(splits.pool_X, splits.pool_y)
+
+
+def active_learning_curve(splits: XAVTNetSplits, scenario: XAVTNetScenario, strategy: str, rng=None,
+                          *, max_labels: int | None = None) -> list[dict]:
+    """Test accuracy against the number of labels for one query strategy (§II-B, Fig. 5a).
+
+    ``al_initial`` random labels train the network (``epochs`` epochs); each round queries
+    ``al_kappa`` pool clouds — by MC-dropout predictive entropy (``"active"``, Eq. 3–4, ``T =
+    mc_passes``) or at random (``"random"``) — labels them and continues training
+    ``al_epochs`` epochs on all labels so far.
+
+    Returns
+    -------
+    list of dict
+        ``{"strategy", "n_labels", "accuracy"}`` per round.
+    """
+    if strategy not in ("active", "random"):
+        raise ValueError(f"strategy must be 'active' or 'random'; received {strategy!r}")
+    sc = scenario
+    g = check_rng(rng)
+    n = len(splits.pool_y)
+    max_labels = sc.al_max_labels if max_labels is None else max_labels
+    cap = n if max_labels is None else min(int(max_labels), n)
+    labelled = np.zeros(n, bool)
+    labelled[g.choice(n, size=min(sc.al_initial, cap), replace=False)] = True
+    clf = _classifier(sc, g).fit(splits.pool_X[labelled], splits.pool_y[labelled],
+                                 classes=np.unique(splits.pool_y))
+    rows = [{"strategy": strategy, "n_labels": int(labelled.sum()), "accuracy": clf.score(splits.test_X, splits.test_y)}]
+    while labelled.sum() < cap:
+        pool = np.flatnonzero(~labelled)
+        k = min(sc.al_kappa, cap - int(labelled.sum()))
+        if strategy == "active":
+            H = predictive_entropy(clf.mc_dropout_proba(splits.pool_X[pool], n_passes=sc.mc_passes))
+            pick = pool[query_top_kappa(H, k)[0]]
+        else:
+            pick = pool[query_random(len(pool), k, g)]
+        labelled[pick] = True
+        clf.partial_fit(splits.pool_X[labelled], splits.pool_y[labelled], epochs=sc.al_epochs)
+        rows.append({"strategy": strategy, "n_labels": int(labelled.sum()),
+                     "accuracy": clf.score(splits.test_X, splits.test_y)})
+    return rows
+
+
+def labels_to_reach(n_labels, accuracy, reference: float, relative_error: float) -> float:
+    """Fewest labels whose accuracy is within ``relative_error`` of ``reference`` (Table I).
+
+    Relative error = ``(reference - accuracy) / reference``; returns ``inf`` when never reached.
+    """
+    n = np.asarray(n_labels, dtype=float)
+    a = np.asarray(accuracy, dtype=float)
+    ok = (reference - a) / reference <= relative_error
+    return float(n[ok].min()) if ok.any() else float("inf")
+
+
+ADAPTATION_METHODS: dict[str, dict | None] = {
+    "no adaptation": None,
+    "MMD": {"use_coral": False},
+    "CORAL": {"use_mmd": False},
+    "VTLoss fc1": {"layers": ("fc1",)},
+    "VTLoss fc2": {"layers": ("fc2",)},
+    "VTLoss": {},
+}
+"""Table II's rows: keyword arguments of :class:`VTLoss` (None = the source model as trained).
+"MMD" and "CORAL" keep the cross-entropy and that one discrepancy on both layers."""
+
+
+def adaptation_study(source: XAVTNetClassifier, splits: XAVTNetSplits, scenario: XAVTNetScenario, rng=None,
+                     *, methods=None) -> tuple[list[dict], dict]:
+    """Table II: tactile test accuracy of each adaptation variant (§II-C, Eq. 8).
+
+    Every variant starts from the same source model; the target set is the unlabelled tactile
+    adaptation clouds; accuracy is on the held-out tactile test clouds.
+
+    Returns
+    -------
+    rows : list of dict
+        ``{"method", "tactile_accuracy", "visual_accuracy"}``.
+    models : dict
+        Method name -> adapted classifier.
+    """
+    sc = scenario
+    g = check_rng(rng)
+    methods = ADAPTATION_METHODS if methods is None else {m: ADAPTATION_METHODS[m] for m in methods}
+    rows, models = [], {}
+    for name, kw in methods.items():
+        if kw is None:
+            model = source
+        else:
+            model = source.copy()
+            model._rng_ = np.random.default_rng(g.integers(2**62))
+            model = model.adapt(splits.pool_X, splits.pool_y, splits.tactile_adapt_X, loss=VTLoss(**kw),
+                                epochs=sc.adapt_epochs, batch_size=sc.adapt_batch)
+        models[name] = model
+        rows.append({"method": name, "tactile_accuracy": model.score(splits.tactile_test_X, splits.tactile_test_y),
+                     "visual_accuracy": model.score(splits.test_X, splits.test_y)})
+    return rows, models
+
+
+# --------------------------------------------------------------------------------------------
+# classical baseline (Table IV)
+# --------------------------------------------------------------------------------------------
+
+def shape_descriptor(clouds, *, bins: int = 12) -> np.ndarray:
+    """A hand-crafted global shape descriptor per cloud (in the spirit of CLUE, Falco et al.).
+
+    Concatenates (i) the D2 shape distribution (histogram of pairwise point distances, 0–0.3 m,
+    Osada et al. 2002), (ii) the histogram of heights above the table (0–0.3 m), (iii) the sorted
+    square roots of the covariance eigenvalues (m). Rotation about z does not change it.
+
+    Returns
+    -------
+    ndarray of shape (n, 2 * bins + 3)
+    """
+    X = np.asarray(clouds, dtype=float)
+    if X.ndim != 3 or X.shape[2] != 3 or X.shape[1] < 2 or not np.all(np.isfinite(X)):
+        raise ValueError(f"clouds must be finite with shape (n, m >= 2, 3); received {X.shape}")
+    out = []
+    edges = np.linspace(0, 0.3, bins + 1)
+    iu = np.triu_indices(X.shape[1], 1)
+    for P in X:
+        d = np.linalg.norm(P[:, None] - P[None], axis=-1)[iu]
+        h1 = np.histogram(np.clip(d, 0, 0.2999), edges)[0] / d.size
+        h2 = np.histogram(np.clip(P[:, 2], 0, 0.2999), edges)[0] / len(P)
+        ev = np.sqrt(np.maximum(np.sort(np.linalg.eigvalsh(np.cov(P.T)))[::-1], 0))
+        out.append(np.concatenate([h1, h2, ev * 10]))
+    return np.asarray(out)
+
+
+def classical_baseline(splits: XAVTNetSplits, rng=None, *, n_components: int = 10) -> list[dict]:
+    """Descriptor + subspace alignment + 1-NN / SVM, trained on vision, tested on touch (Table IV).
+
+    Subspace alignment (Fernando et al., ICCV 2013) stands in for the geodesic flow kernel:
+    both align the source and target PCA subspaces; SA maps the source basis ``P_s`` onto the
+    target one by ``M = P_s^T P_t`` and compares ``X_s P_s M`` with ``X_t P_t``.
+    """
+    from sklearn.neighbors import KNeighborsClassifier
+    from sklearn.preprocessing import StandardScaler
+    from sklearn.svm import SVC
+
+    g = check_rng(rng)
+    Fs = shape_descriptor(splits.pool_X)
+    Ft_adapt = shape_descriptor(splits.tactile_adapt_X)
+    Ft = shape_descriptor(splits.tactile_test_X)
+    ss, st = StandardScaler().fit(Fs), StandardScaler().fit(Ft_adapt)
+    Zs, Zta, Zt = ss.transform(Fs), st.transform(Ft_adapt), st.transform(Ft)
+
+    def basis(Z):
+        _, _, Vt = np.linalg.svd(Z - Z.mean(0), full_matrices=False)
+        return Vt[:n_components].T
+
+    Ps, Pt = basis(Zs), basis(Zta)
+    S, T = Zs @ Ps @ (Ps.T @ Pt), Zt @ Pt
+    rows = []
+    for name, clf in (("descriptor+SA+1NN", KNeighborsClassifier(1)),
+                      ("descriptor+SA+SVM", SVC(C=10.0, gamma="scale", random_state=int(g.integers(2**31))))):
+        clf.fit(S, splits.pool_y)
+        rows.append({"method": name, "tactile_accuracy": float(np.mean(clf.predict(T) == splits.tactile_test_y))})
+    return rows
+
+
+# --------------------------------------------------------------------------------------------
+# one repetition
+# --------------------------------------------------------------------------------------------
+
+def xavtnet_repetition(rng, repetition: int = 0, *, data: XAVTNetData, active_learning: bool = True,
+                       keep_models: bool = False) -> list[dict]:
+    """One seed: splits, the fully trained source model, Table II, Table IV and Fig. 5a's curves.
+
+    Returns rows with ``kind`` in ``{"adaptation", "baseline", "curve", "reference"}``; with
+    ``keep_models`` the first row also carries ``_models`` and ``_splits`` (for the notebook's
+    figures; not picklable-safe for parallel runs).
+    """
+    g = check_rng(rng)
+    sc = data.scenario
+    splits = prepare_splits(data, g)
+    source = train_source_model(splits, sc, g)
+    ref = source.score(splits.test_X, splits.test_y)
+    rows = [{"kind": "reference", "method": "fully trained", "visual_accuracy": ref,
+             "n_labels": len(splits.pool_y)}]
+    ad_rows, models = adaptation_study(source, splits, sc, g)
+    rows += [{"kind": "adaptation", **r} for r in ad_rows]
+    rows += [{"kind": "baseline", **r} for r in classical_baseline(splits, g)]
+    if active_learning:
+        for strategy in ("active", "random"):
+            rows += [{"kind": "curve", **r} for r in active_learning_curve(splits, sc, strategy, g)]
+    if keep_models:
+        rows[0]["_models"] = models
+        rows[0]["_splits"] = splits
+    return rows
+
+
+# --------------------------------------------------------------------------------------------
+# summaries over repetitions
+# --------------------------------------------------------------------------------------------
+
+PAPER_TABLE_II = {"no adaptation": 51.25, "MMD": 57.28, "CORAL": 58.34, "VTLoss fc1": 70.42, "VTLoss fc2": 62.19,
+                  "VTLoss": 81.25}
+"""Tactile accuracies (%) of Tables II and IV (no adaptation = xAVTNet-noDA)."""
+
+PAPER_TABLE_I = {"random": {0.10: 2000, 0.05: 4500, 0.03: 5000, 0.02: 5500},
+                 "active": {0.10: 2000, 0.05: 2000, 0.03: 3000, 0.02: 3500}}
+"""Labels needed to reach a relative error of the fully trained network (Table I)."""
+
+
+def mean_interval(values, confidence: float = 0.95) -> tuple[float, float, float]:
+    """Mean and its Student-t interval over repetitions; (mean, mean, mean) for one value."""
+    from scipy import stats
+
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        raise ValueError("values must hold at least one finite number")
+    m = float(v.mean())
+    if v.size < 2:
+        return m, m, m
+    h = float(stats.t.ppf(0.5 + confidence / 2, v.size - 1) * v.std(ddof=1) / np.sqrt(v.size))
+    return m, m - h, m + h
+
+
+def adaptation_summary(rows):
+    """Per method: mean tactile accuracy and 95 % interval over repetitions (Tables II and IV)."""
+    import pandas as pd
+
+    df = pd.DataFrame(rows)
+    df = df[df["kind"].isin(["adaptation", "baseline"])]
+    out = {}
+    for method, grp in df.groupby("method", sort=False):
+        m, lo, hi = mean_interval(grp["tactile_accuracy"])
+        out[method] = {"mean": m, "lo": lo, "hi": hi, "n": len(grp)}
+    return pd.DataFrame(out).T
+
+
+def paired_gain(rows, better: str, worse: str) -> tuple[float, float, float]:
+    """Tactile accuracy gain ``better - worse`` in points, mean and 95 % interval over repetitions."""
+    import pandas as pd
+
+    df = pd.DataFrame(rows)
+    piv = df[df["kind"].isin(["adaptation", "baseline"])].pivot_table(
+        index="repetition", columns="method", values="tactile_accuracy")
+    return mean_interval(100 * (piv[better] - piv[worse]))
+
+
+def active_learning_summary(rows, relative_errors=(0.10, 0.05, 0.03, 0.02)):
+    """Table I analogue: per repetition and strategy, the labels needed to reach each relative error.
+
+    The reference is the repetition's fully trained network; ``inf`` (never reached) is replaced by
+    the pool size plus one round (a censored, conservative count).
+    """
+    import pandas as pd
+
+    df = pd.DataFrame(rows)
+    out = []
+    for rep, grp in df.groupby("repetition"):
+        ref_rows = grp[grp["kind"] == "reference"]
+        curves = grp[grp["kind"] == "curve"]
+        if ref_rows.empty or curves.empty:
+            continue
+        ref = float(ref_rows["visual_accuracy"].iloc[0])
+        cap = float(curves["n_labels"].max())
+        step = float(np.diff(np.unique(curves["n_labels"])).max()) if curves["n_labels"].nunique() > 1 else 0.0
+        for strategy, c in curves.groupby("strategy"):
+            for e in relative_errors:
+                n = labels_to_reach(c["n_labels"], c["accuracy"], ref, e)
+                out.append({"repetition": rep, "strategy": strategy, "relative_error": e,
+                            "labels": n if np.isfinite(n) else cap + step, "reached": bool(np.isfinite(n))})
+    return pd.DataFrame(out)
+
+
+def fewer_labels(summary, relative_error: float) -> tuple[float, float, float]:
+    """Percent fewer labels of active than random at ``relative_error``: mean and 95 % interval."""
+    s = summary[summary["relative_error"] == relative_error]
+    piv = s.pivot_table(index="repetition", columns="strategy", values="labels")
+    return mean_interval(100 * (piv["random"] - piv["active"]) / piv["random"])
+
+
+def confusion(model, splits: XAVTNetSplits, n_classes: int = 12) -> np.ndarray:
+    """Row-normalised tactile test confusion matrix of ``model`` (Table III)."""
+    pred = model.predict(splits.tactile_test_X)
+    M = np.zeros((n_classes, n_classes))
+    np.add.at(M, (splits.tactile_test_y, pred), 1.0)
+    return M / np.maximum(M.sum(axis=1, keepdims=True), 1)
+
+
+def fc2_embedding(model, splits: XAVTNetSplits, *, n_source: int = 300, rng=None):
+    """t-SNE of fc2 features of ``n_source`` visual pool clouds and all tactile test clouds (Fig. 4).
+
+    Returns ``(Z_source, Z_target, y_source, y_target)``.
+    """
+    from sklearn.manifold import TSNE
+
+    g = check_rng(rng)
+    idx = g.choice(len(splits.pool_y), size=min(n_source, len(splits.pool_y)), replace=False)
+    hs = model.head_outputs(model.global_features(splits.pool_X[idx]))[1]
+    ht = model.head_outputs(model.global_features(splits.tactile_test_X))[1]
+    Z = TSNE(2, init="pca", perplexity=30, random_state=int(g.integers(2**31)), max_iter=500).fit_transform(
+        np.vstack([hs, ht]))
+    return Z[: len(idx)], Z[len(idx):], splits.pool_y[idx], splits.tactile_test_y
+
+
+def _replace(sc: XAVTNetScenario, **kw) -> XAVTNetScenario:
+    return replace(sc, **kw)

@@ -1,0 +1,119 @@
+"""experiments.xavtnet: dataset generation, splits, summaries, one tiny repetition."""
+
+import numpy as np
+import pandas as pd
+import pytest
+import torch
+
+from tactile_lib.experiments.xavtnet import (
+    XAVTNetData,
+    XAVTNetScenario,
+    active_learning_summary,
+    adaptation_summary,
+    generate_dataset,
+    labels_to_reach,
+    load_data,
+    mean_interval,
+    prepare_splits,
+    rotate_z,
+    shape_descriptor,
+    xavtnet_repetition,
+)
+from tactile_lib.visuotactile.pointnet import XAVTNetConfig
+
+
+@pytest.fixture(autouse=True)
+def _one_thread():
+    n = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(n)
+
+
+@pytest.fixture(scope="module")
+def committed():
+    return load_data(XAVTNetScenario())
+
+
+def test_committed_dataset_matches_default_scenario(committed):
+    A = committed.arrays
+    assert A["visual"].shape == (12 * 50, 256, 3)
+    assert np.all(np.isfinite(A["visual"]))
+    assert A["tactile"].shape == (120, 80, 3)
+    assert A["tactile_count"].min() >= 30 and A["tactile_count"].max() <= 80
+    assert len(committed.names) == 12
+    assert np.all(A["visual"][..., 2] > 0.0)            # the table is removed
+
+
+def test_generate_tiny_dataset_is_deterministic():
+    sc = XAVTNetScenario(views_per_object=1, touch_clouds_per_object=1, stored_points=32, tactile_points=(30, 35))
+    a = generate_dataset(sc, rng=1)
+    b = generate_dataset(sc, rng=1)
+    assert a["visual"].shape == (12, 32, 3) and a["tactile"].shape == (12, 35, 3)
+    np.testing.assert_array_equal(a["visual"], b["visual"])
+    np.testing.assert_array_equal(a["tactile"], b["tactile"])
+    assert np.all((a["tactile_count"] >= 30) & (a["tactile_count"] <= 35))
+
+
+def test_splits_shapes_and_no_shared_base_cloud(committed):
+    s = prepare_splits(committed, rng=0)
+    sc = committed.scenario
+    assert s.pool_X.shape == (12 * 35 * 2, sc.network_points, 3)
+    assert s.test_X.shape == (12 * 15, sc.network_points, 3)
+    assert s.tactile_adapt_X.shape == (12 * 8 * 10, sc.network_points, 3)
+    assert s.tactile_test_X.shape == (12 * 2 * 10, sc.network_points, 3)
+    # a rotation keeps heights: the test clouds' height profiles are not copies of pool clouds
+    hp = np.sort(s.pool_X[..., 2], axis=1)
+    ht = np.sort(s.test_X[..., 2], axis=1)
+    d = np.abs(ht[:, None, :5] - hp[None, :, :5]).sum(-1)
+    assert d.min() > 0
+
+
+def test_rotate_z_keeps_heights_and_radii():
+    X = np.random.default_rng(0).normal(size=(3, 10, 3))
+    R = rotate_z(X, [0.1, 1.0, 3.0])
+    np.testing.assert_allclose(R[..., 2], X[..., 2])
+    np.testing.assert_allclose(np.hypot(R[..., 0], R[..., 1]), np.hypot(X[..., 0], X[..., 1]))
+    with pytest.raises(ValueError, match="angles"):
+        rotate_z(X, [0.1])
+
+
+def test_shape_descriptor_is_rotation_invariant():
+    X = np.random.default_rng(0).normal(size=(2, 40, 3)) * 0.05 + [0, 0, 0.1]
+    a = shape_descriptor(X)
+    b = shape_descriptor(rotate_z(X, [0.7, 2.0]))
+    np.testing.assert_allclose(a, b, atol=1e-9)
+    with pytest.raises(ValueError, match="finite"):
+        shape_descriptor(np.full((1, 4, 3), np.nan))
+
+
+def test_labels_to_reach_and_interval():
+    assert labels_to_reach([100, 200, 300], [0.5, 0.9, 0.95], 1.0, 0.1) == 200
+    assert labels_to_reach([100], [0.5], 1.0, 0.1) == np.inf
+    m, lo, hi = mean_interval([1.0, 2.0, 3.0])
+    assert m == 2.0 and lo < 2.0 < hi
+    assert mean_interval([4.0]) == (4.0, 4.0, 4.0)
+
+
+def test_tiny_repetition_end_to_end(committed):
+    sc = XAVTNetScenario(network=XAVTNetConfig.tiny(), network_points=32, epochs=1, al_initial=96, al_kappa=96,
+                         al_epochs=1, al_max_labels=192, mc_passes=2, adapt_epochs=1, adapt_batch=64)
+    data = XAVTNetData(committed.arrays, sc)
+    rows = xavtnet_repetition(np.random.default_rng(0), 0, data=data)
+    df = pd.DataFrame(rows)
+    assert set(df["kind"]) == {"reference", "adaptation", "baseline", "curve"}
+    assert set(df.loc[df["kind"] == "adaptation", "method"]) == {"no adaptation", "MMD", "CORAL", "VTLoss fc1",
+                                                                 "VTLoss fc2", "VTLoss"}
+    acc = df["tactile_accuracy"].dropna()
+    assert np.all((acc >= 0) & (acc <= 1))
+    curves = df[df["kind"] == "curve"]
+    assert sorted(curves["n_labels"].unique()) == [96, 192]
+    df["repetition"] = 0
+    summ = adaptation_summary(df)
+    assert "VTLoss" in summ.index and np.all(summ["lo"] <= summ["hi"])
+    al = active_learning_summary(df)
+    assert set(al["strategy"]) == {"active", "random"}
+    rows2 = xavtnet_repetition(np.random.default_rng(0), 0, data=data, active_learning=False)
+    a = pd.DataFrame(rows2).query("kind == 'adaptation'")["tactile_accuracy"].to_numpy()
+    b = df.query("kind == 'adaptation'")["tactile_accuracy"].to_numpy()
+    np.testing.assert_array_equal(a, b)
