@@ -451,14 +451,16 @@ def adaptation_study(source: XAVTNetClassifier, splits: XAVTNetSplits, scenario:
     g = check_rng(rng)
     methods = ADAPTATION_METHODS if methods is None else {m: ADAPTATION_METHODS[m] for m in methods}
     rows, models = [], {}
+    Gs = source.global_features(splits.pool_X)          # PointNet is frozen: one pass serves every variant
+    Gt = source.global_features(splits.tactile_adapt_X)
     for name, kw in methods.items():
         if kw is None:
             model = source
         else:
             model = source.copy()
             model._rng_ = np.random.default_rng(g.integers(2**62))
-            model = model.adapt(splits.pool_X, splits.pool_y, splits.tactile_adapt_X, loss=VTLoss(**kw),
-                                epochs=sc.adapt_epochs, batch_size=sc.adapt_batch)
+            model = model.adapt_features(Gs, splits.pool_y, Gt, loss=VTLoss(**kw), epochs=sc.adapt_epochs,
+                                         batch_size=sc.adapt_batch)
         models[name] = model
         rows.append({"method": name, "tactile_accuracy": model.score(splits.tactile_test_X, splits.tactile_test_y),
                      "visual_accuracy": model.score(splits.test_X, splits.test_y)})

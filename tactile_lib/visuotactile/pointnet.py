@@ -29,6 +29,8 @@ import copy
 from dataclasses import dataclass
 
 import numpy as np
+import torch
+from torch import nn
 
 from ..runtime import check_rng
 
@@ -155,85 +157,92 @@ def seeded_torch(seed: int):
             torch.use_deterministic_algorithms(prev)
 
 
+def _mlp(widths, d_in):
+    layers = []
+    for w in widths:
+        layers += [nn.Conv1d(d_in, int(w), 1), nn.BatchNorm1d(int(w)), nn.ReLU()]
+        d_in = int(w)
+    return nn.Sequential(*layers), d_in
+
+
+class TNet(nn.Module):
+    """PointNet transform net predicting a k x k matrix (initialised at the identity)."""
+
+    def __init__(self, k: int, config: XAVTNetConfig):
+        super().__init__()
+        self.k = k
+        self.mlp, d = _mlp(config.tnet_mlp, k)
+        fcs = []
+        for w in config.tnet_fc:
+            fcs += [nn.Linear(d, int(w)), nn.BatchNorm1d(int(w)), nn.ReLU()]
+            d = int(w)
+        self.fc = nn.Sequential(*fcs)
+        self.out = nn.Linear(d, k * k)
+        nn.init.zeros_(self.out.weight)
+        nn.init.zeros_(self.out.bias)
+
+    def forward(self, x):  # x (B, k, m)
+        h = self.mlp(x).max(dim=2).values
+        A = self.out(self.fc(h)).view(-1, self.k, self.k)
+        return A + torch.eye(self.k, dtype=x.dtype)
+
+
+class PointNetFeatures(nn.Module):
+    """Input transform, shared MLP, feature transform, shared MLP, max pooling -> (B, d), A."""
+
+    def __init__(self, config: XAVTNetConfig):
+        super().__init__()
+        self.tnet_in = TNet(3, config) if config.input_transform else None
+        self.mlp1, d = _mlp(config.point_mlp1, 3)
+        self.tnet_feat = TNet(d, config) if config.feature_transform else None
+        self.mlp2, d = _mlp(config.point_mlp2, d)
+        self.out_dim = d
+
+    def forward(self, x):  # x (B, m, 3)
+        x = x.transpose(1, 2)
+        if self.tnet_in is not None:
+            x = torch.bmm(self.tnet_in(x).transpose(1, 2), x)
+        x = self.mlp1(x)
+        A = None
+        if self.tnet_feat is not None:
+            A = self.tnet_feat(x)
+            x = torch.bmm(A.transpose(1, 2), x)
+        x = self.mlp2(x).max(dim=2).values
+        return x, A
+
+
+class Head(nn.Module):
+    """fc1 -> BN -> ReLU, fc2 -> BN -> ReLU -> dropout, fc3 (the mapping G_vt of §II-C)."""
+
+    def __init__(self, d: int, config: XAVTNetConfig, n_classes: int):
+        super().__init__()
+        self.fc1 = nn.Sequential(nn.Linear(d, config.fc1), nn.BatchNorm1d(config.fc1), nn.ReLU())
+        self.fc2 = nn.Sequential(nn.Linear(config.fc1, config.fc2), nn.BatchNorm1d(config.fc2), nn.ReLU())
+        self.dropout = nn.Dropout(config.dropout)
+        self.fc3 = nn.Linear(config.fc2, n_classes)
+
+    def forward(self, g):
+        h1 = self.fc1(g)
+        h2 = self.fc2(h1)
+        return h1, h2, self.fc3(self.dropout(h2))
+
+
+class XAVTNetModule(nn.Module):
+    """PointNet features + head; ``forward(x (B, m, 3) in m) -> logits (B, k)``."""
+
+    def __init__(self, config: XAVTNetConfig, n_classes: int):
+        super().__init__()
+        self.input_scale = float(config.input_scale)
+        self.features = PointNetFeatures(config)
+        self.head = Head(self.features.out_dim, config, n_classes)
+
+    def forward(self, x):
+        g, _ = self.features(x * self.input_scale)
+        return self.head(g)[2]
+
+
 def _build_module(config: XAVTNetConfig, n_classes: int):
-    import torch
-    from torch import nn
-
-    def mlp(widths, d_in):
-        layers = []
-        for w in widths:
-            layers += [nn.Conv1d(d_in, int(w), 1), nn.BatchNorm1d(int(w)), nn.ReLU()]
-            d_in = int(w)
-        return nn.Sequential(*layers), d_in
-
-    class TNet(nn.Module):
-        """PointNet transform net predicting a k x k matrix (initialised at the identity)."""
-
-        def __init__(self, k):
-            super().__init__()
-            self.k = k
-            self.mlp, d = mlp(config.tnet_mlp, k)
-            fcs = []
-            for w in config.tnet_fc:
-                fcs += [nn.Linear(d, int(w)), nn.BatchNorm1d(int(w)), nn.ReLU()]
-                d = int(w)
-            self.fc = nn.Sequential(*fcs)
-            self.out = nn.Linear(d, k * k)
-            nn.init.zeros_(self.out.weight)
-            nn.init.zeros_(self.out.bias)
-
-        def forward(self, x):  # x (B, k, m)
-            h = self.mlp(x).max(dim=2).values
-            A = self.out(self.fc(h)).view(-1, self.k, self.k)
-            return A + torch.eye(self.k, dtype=x.dtype)
-
-    class PointNetFeatures(nn.Module):
-        def __init__(self):
-            super().__init__()
-            self.tnet_in = TNet(3) if config.input_transform else None
-            self.mlp1, d = mlp(config.point_mlp1, 3)
-            self.tnet_feat = TNet(d) if config.feature_transform else None
-            self.mlp2, d = mlp(config.point_mlp2, d)
-            self.out_dim = d
-
-        def forward(self, x):  # x (B, m, 3)
-            x = x.transpose(1, 2)
-            if self.tnet_in is not None:
-                x = torch.bmm(self.tnet_in(x).transpose(1, 2), x)
-            x = self.mlp1(x)
-            A = None
-            if self.tnet_feat is not None:
-                A = self.tnet_feat(x)
-                x = torch.bmm(A.transpose(1, 2), x)
-            x = self.mlp2(x).max(dim=2).values
-            return x, A
-
-    class Head(nn.Module):
-        """fc1 -> BN -> ReLU, fc2 -> BN -> ReLU -> dropout, fc3 (the mapping G_vt of §II-C)."""
-
-        def __init__(self, d):
-            super().__init__()
-            self.fc1 = nn.Sequential(nn.Linear(d, config.fc1), nn.BatchNorm1d(config.fc1), nn.ReLU())
-            self.fc2 = nn.Sequential(nn.Linear(config.fc1, config.fc2), nn.BatchNorm1d(config.fc2), nn.ReLU())
-            self.dropout = nn.Dropout(config.dropout)
-            self.fc3 = nn.Linear(config.fc2, n_classes)
-
-        def forward(self, g):
-            h1 = self.fc1(g)
-            h2 = self.fc2(h1)
-            return h1, h2, self.fc3(self.dropout(h2))
-
-    class Net(nn.Module):
-        def __init__(self):
-            super().__init__()
-            self.features = PointNetFeatures()
-            self.head = Head(self.features.out_dim)
-
-        def forward(self, x):
-            g, _ = self.features(x * config.input_scale)
-            return self.head(g)[2]
-
-    return Net()
+    return XAVTNetModule(config, n_classes)
 
 
 class XAVTNet:
@@ -498,6 +507,16 @@ class XAVTNetClassifier:
             A new fitted estimator (this one is unchanged) with ``adapt_curve_`` (mean loss per
             epoch) and ``adapt_parts_`` (mean of each loss term per epoch).
         """
+        self._check_fitted()
+        Xs = check_point_clouds(X_source, min_points=self.min_points, name="X_source")
+        Xt = check_point_clouds(X_target, min_points=self.min_points, name="X_target")
+        return self.adapt_features(self.global_features(Xs), y_source, self.global_features(Xt), loss=loss,
+                                   epochs=epochs, batch_size=batch_size, lr=lr)
+
+    def adapt_features(self, G_source, y_source, G_target, *, loss=None, epochs: int = 10,
+                       batch_size: int | None = None, lr: float | None = None):
+        """:meth:`adapt` on precomputed PointNet global features ``(n, d)`` of both domains
+        (:meth:`global_features`; the same for every variant, since PointNet stays frozen)."""
         import torch
 
         from .losses import VTLoss
@@ -507,14 +526,18 @@ class XAVTNetClassifier:
             raise ValueError(f"epochs must be a positive integer; received {epochs!r}")
         loss = loss or VTLoss()
         new = self.copy()
-        Xs = check_point_clouds(X_source, min_points=self.min_points, name="X_source")
-        Xt = check_point_clouds(X_target, min_points=self.min_points, name="X_target")
+        d = self.config_.global_dim
+        Gs = np.asarray(G_source, dtype=np.float32)
+        Gt = np.asarray(G_target, dtype=np.float32)
+        for name, G in (("G_source", Gs), ("G_target", Gt)):
+            if G.ndim != 2 or G.shape[1] != d or not np.all(np.isfinite(G)):
+                raise ValueError(f"{name} must be finite with shape (n, {d}); received {G.shape}")
         ys = new._encode(np.asarray(y_source))
-        if ys.shape != (Xs.shape[0],):
-            raise ValueError(f"y_source must have shape ({Xs.shape[0]},); received {ys.shape}")
-        if Xt.shape[0] < 2:
-            raise ValueError(f"X_target needs at least 2 clouds; received {Xt.shape[0]}")
-        Gs, Gt = new._forward_eval(Xs), new._forward_eval(Xt)
+        if ys.shape != (Gs.shape[0],):
+            raise ValueError(f"y_source must have shape ({Gs.shape[0]},); received {ys.shape}")
+        if Gt.shape[0] < 2:
+            raise ValueError(f"the target needs at least 2 clouds; received {Gt.shape[0]}")
+        Gs, Gt = torch.from_numpy(Gs), torch.from_numpy(Gt)
         yt = torch.from_numpy(ys.astype(np.int64))
         head = new.module_.head
         opt = torch.optim.Adam(head.parameters(), lr=float(lr or self.lr))
