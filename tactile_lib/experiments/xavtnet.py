@@ -16,7 +16,7 @@
 
 Reductions at default scale (each stated in :class:`XAVTNetScenario`): 50 views per object
 (paper: 9300 clouds in all), 128 points per visual cloud for the network (paper 1024), the small
-network widths (:meth:`XAVTNetConfig.small`), 8 epochs; paper scale restores the paper's sizes.
+network widths (:meth:`XAVTNetConfig.small`), 6 epochs, active-learning curves up to 500 labels; paper scale restores the paper's sizes.
 """
 
 from __future__ import annotations
@@ -52,6 +52,7 @@ __all__ = [
     "mean_interval",
     "paired_gain",
     "prepare_splits",
+    "regenerate_dataset",
     "rotate_z",
     "save_data",
     "shape_descriptor",
@@ -89,18 +90,21 @@ class XAVTNetScenario:
         paper's 900 / 300 split by base cloud).
     network : XAVTNetConfig
     epochs : int
-        Epochs of the fully trained source network.
+        Epochs of the fully trained source network (default 6, paper scale 30).
     batch_size : int
     al_initial, al_kappa : int
-        Initial labels and queries per round (paper 1500, 500; default 96, 96).
+        Initial labels and queries per round (paper 1500, 500; default 100, 100).
     al_epochs : int
         Epochs of continued training after each round's queries.
     al_max_labels : int, optional
-        Stop the curves at this many labels (default: the whole pool).
+        Stop the curves at this many labels (default scale 500 of the 840-cloud pool, to fit the
+        notebook's time budget; paper scale: the whole pool). The reference stays the network
+        trained on the whole pool.
     mc_passes : int
         MC-dropout passes T (Eq. 3).
     adapt_epochs : int
-        Epochs of VTLoss adaptation over the source set.
+        Epochs of VTLoss adaptation over the source set (default 10: the discrepancy terms still
+        fall slowly after it; paper scale 20).
     adapt_batch : int
         Source (and target) batch size for adaptation.
     """
@@ -115,14 +119,14 @@ class XAVTNetScenario:
     tactile_rotations: int = 10
     tactile_test_clouds: int = 2
     network: XAVTNetConfig = field(default_factory=XAVTNetConfig.small)
-    epochs: int = 8
+    epochs: int = 6
     batch_size: int = 32
-    al_initial: int = 96
-    al_kappa: int = 96
+    al_initial: int = 100
+    al_kappa: int = 100
     al_epochs: int = 2
-    al_max_labels: int | None = None
+    al_max_labels: int | None = 500
     mc_passes: int = 10
-    adapt_epochs: int = 6
+    adapt_epochs: int = 10
     adapt_batch: int = 64
 
     @classmethod
@@ -130,7 +134,7 @@ class XAVTNetScenario:
         """The paper's sizes (6000-cloud pool, 1800 test, 1024 points, full widths, 1500 + 500 k)."""
         return cls(views_per_object=155, stored_points=1024, network_points=1024, test_views_per_object=30,
                    visual_rotations=5, network=XAVTNetConfig.paper(), epochs=30, al_initial=1500, al_kappa=500,
-                   al_epochs=5, mc_passes=20, adapt_epochs=20)
+                   al_epochs=5, al_max_labels=None, mc_passes=20, adapt_epochs=20)
 
     @classmethod
     def for_scale(cls, scale: str | None = None) -> XAVTNetScenario:
@@ -284,7 +288,7 @@ def load_data(scenario: XAVTNetScenario | None = None, *, rng=None, folder=None)
             return XAVTNetData(arrays, sc)
     except (DatasetError, FileNotFoundError, KeyError):
         pass
-    return XAVTNetData(generate_dataset(sc, 8 if rng is None else rng), sc)
+    return XAVTNetData(generate_dataset(sc, DATASET_SEED if rng is None else rng), sc)
 
 
 # --------------------------------------------------------------------------------------------
@@ -670,3 +674,12 @@ def fc2_embedding(model, splits: XAVTNetSplits, *, n_source: int = 300, rng=None
 
 def _replace(sc: XAVTNetScenario, **kw) -> XAVTNetScenario:
     return replace(sc, **kw)
+
+
+DATASET_SEED = 8
+
+
+def regenerate_dataset(folder=None):
+    """Regenerate ``datasets/murali_xavtnet`` with its committed seed (about a minute on 2 cores)."""
+    sc = XAVTNetScenario()
+    return save_data(generate_dataset(sc, DATASET_SEED), seed=DATASET_SEED, scenario=sc, folder=folder)
