@@ -10,14 +10,23 @@ from . import BenchResult, timeit
 __all__ = ["benchmarks"]
 
 
-def _step_time(config, n_points: int, repeat: int) -> float:
+def _step_time(config, n_points: int, repeat: int, steps: int = 4) -> float:
+    """Seconds per training step (batch 32) with one torch thread (the notebook's setting: a second
+    thread made these small layers several times slower on a shared 2-core machine)."""
+    import torch
+
     from ..visuotactile.pointnet import XAVTNetClassifier
 
     rng = np.random.default_rng(0)
-    X = (rng.normal(size=(32, n_points, 3)) * 0.05).astype(np.float32)
-    y = np.arange(32) % 12
-    clf = XAVTNetClassifier(config, epochs=1, batch_size=32, rng=0).fit(X, y)      # warm-up
-    return timeit(lambda: clf.partial_fit(X, y, epochs=1), repeat=repeat)
+    X = (rng.normal(size=(32 * steps, n_points, 3)) * 0.05).astype(np.float32)
+    y = np.arange(32 * steps) % 12
+    n = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        clf = XAVTNetClassifier(config, epochs=1, batch_size=32, rng=0).fit(X[:32], y[:32])      # warm-up
+        return timeit(lambda: clf.partial_fit(X, y, epochs=1), repeat=repeat) / steps
+    finally:
+        torch.set_num_threads(n)
 
 
 def benchmarks(quick: bool) -> list[BenchResult]:
@@ -28,10 +37,10 @@ def benchmarks(quick: bool) -> list[BenchResult]:
     rep = 2 if quick else 5
     out = []
     t_small = _step_time(XAVTNetConfig.small(), 128, rep)
-    out.append(BenchResult("xAVTNet training step, default widths, 32 clouds x 128 points", t_small * 1e3, "ms",
+    out.append(BenchResult("xAVTNet training step, default widths, 32 clouds x 128 points, 1 thread", t_small * 1e3, "ms",
                            50.0, False, "default scale"))
-    t_paper = _step_time(XAVTNetConfig.paper(), 1024, 1 if quick else 3)
-    out.append(BenchResult("xAVTNet training step, paper widths, 32 clouds x 1024 points", t_paper * 1e3, "ms",
+    t_paper = _step_time(XAVTNetConfig.paper(), 1024, 1 if quick else 3, steps=2 if quick else 4)
+    out.append(BenchResult("xAVTNet training step, paper widths, 32 clouds x 1024 points, 1 thread", t_paper * 1e3, "ms",
                            1000.0, False, "paper architecture; 1 s per step keeps paper scale within a day"))
     sc = XAVTNetScenario.paper()
     steps_full = sc.epochs * 6000 / 32

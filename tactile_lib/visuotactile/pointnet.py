@@ -98,8 +98,9 @@ class XAVTNetConfig:
         """Default-scale widths: the same structure (both transform nets, shared point MLPs, max
         pooling, fc1 / fc2 with dropout / fc3) with fewer, narrower layers: point MLPs 32 and
         32-128 (global feature 128), transform nets 32-128 / 64, fc1 128, fc2 64. One training
-        step on 32 clouds of 128 points takes about 20 ms on two CPU cores (paper widths at 1024
-        points: see ``tactile-workbook bench``)."""
+        step on 32 clouds of 128 points takes about 20–60 ms with one torch thread (paper widths at
+        1024 points about 5 s; ``tactile-workbook bench 08``). Use one torch thread for these small
+        layers: on a shared 2-core machine two threads made a step several times slower."""
         return cls(point_mlp1=(32,), point_mlp2=(32, 128), tnet_mlp=(32, 128), tnet_fc=(64,), fc1=128, fc2=64)
 
     @classmethod
