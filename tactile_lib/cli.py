@@ -39,6 +39,7 @@ DATASET_GENERATORS: dict[str, str] = {
     "kaboli_attl": "tactile_lib.experiments.skin_datasets:generate_kaboli_attl",
     "kirby_uskin": "tactile_lib.experiments.grasp_datasets:main",
     "kaboli_btl": "tactile_lib.experiments.btl:main",
+    "murali_xavtnet": "tactile_lib.experiments.xavtnet:regenerate_dataset",
 }
 
 
