@@ -7,17 +7,23 @@
 * ``paper``: the papers' repetition counts; regenerates ``figures/``.
 
 Any other value raises :class:`ValueError` at import time, naming the valid scales.
+
+The workbook folder (datasets, notebooks, figures, recordings) is resolved explicitly, never from
+``site-packages``: ``TACTILE_HOME`` (or its older name ``TACTILE_ROOT``), else the checkout that
+holds the current folder, else the checkout this package was imported from (an editable install);
+:data:`WORKBOOK_FOUND` says whether one was found. Without one, outputs go under the current
+folder and loading a committed dataset raises an error that says to set ``TACTILE_HOME``.
 """
 
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 __all__ = [
+    "live_temps",
     "SCALES",
     "SCALE",
     "resolve_scale",
@@ -25,12 +31,19 @@ __all__ = [
     "check_rng",
     "spawn_rngs",
     "PROJECT_ROOT",
+    "WORKBOOK_FOUND",
+    "find_workbook",
     "NOTEBOOKS_DIR",
     "DATASETS_DIR",
     "FIGURES_DIR",
     "recordings_dir",
     "rerun_enabled",
     "atomic_write",
+    "atomic_path",
+    "temp_path_for",
+    "sweep_stale_temps",
+    "RERUN_OFF_VALUES",
+    "RERUN_ON_VALUES",
 ]
 
 SCALES: tuple[str, ...] = ("default", "paper")
@@ -44,6 +57,8 @@ def resolve_scale(value: str | None) -> str:
     ValueError
         If ``value`` is not one of :data:`SCALES`.
     """
+    if value is not None and not isinstance(value, str):
+        raise TypeError(f"scale must be a string ({', '.join(SCALES)}) or None; received {type(value).__name__}")
     if value is None or value.strip() == "":
         return "default"
     name = value.strip().lower()
@@ -103,19 +118,55 @@ def spawn_rngs(rng, n: int) -> list[np.random.Generator]:
     return list(check_rng(rng).spawn(int(n)))
 
 
-def _find_root() -> Path:
-    env = os.environ.get("TACTILE_ROOT")
-    if env:
-        return Path(env).resolve()
-    here = Path(__file__).resolve().parent.parent
-    return here
+def _is_workbook(folder: Path) -> bool:
+    """A workbook checkout: a ``pyproject.toml`` naming ``tactile-workbook`` beside ``datasets/``."""
+    try:
+        py = folder / "pyproject.toml"
+        return (folder / "datasets").is_dir() and py.is_file() and 'name = "tactile-workbook"' in py.read_text(
+            encoding="utf-8", errors="replace")
+    except OSError:
+        return False
 
 
-PROJECT_ROOT: Path = _find_root()
+def find_workbook(start: str | Path | None = None) -> Path | None:
+    """The workbook folder: ``TACTILE_HOME`` (or ``TACTILE_ROOT``), else the checkout holding
+    ``start`` (default: the current folder) or one of its parents, else the checkout this package
+    lives in (editable installs); ``None`` when there is none (a wheel used outside a checkout).
+
+    Raises
+    ------
+    ValueError
+        When ``TACTILE_HOME`` names a folder that does not exist.
+    """
+    for var in ("TACTILE_HOME", "TACTILE_ROOT"):
+        env = os.environ.get(var, "").strip()
+        if env:
+            home = Path(env).expanduser().resolve()
+            if not home.is_dir():
+                raise ValueError(f"{var}={env!r} is not a folder; point it at the workbook checkout")
+            return home
+    try:
+        here = Path(start if start is not None else os.getcwd()).resolve()
+    except OSError:                                        # the current folder was removed
+        here = None
+    if here is not None:
+        for folder in (here, *here.parents):
+            if _is_workbook(folder):
+                return folder
+    pkg_parent = Path(__file__).resolve().parent.parent
+    if _is_workbook(pkg_parent):
+        return pkg_parent
+    return None
+
+
+_HOME = find_workbook()
+#: Whether a workbook folder was found (see :func:`find_workbook`).
+WORKBOOK_FOUND: bool = _HOME is not None
+#: The workbook folder, or the current folder when none was found (outputs only, never site-packages).
+PROJECT_ROOT: Path = _HOME if _HOME is not None else Path.cwd().resolve()
 NOTEBOOKS_DIR: Path = PROJECT_ROOT / "notebooks"
 DATASETS_DIR: Path = PROJECT_ROOT / "datasets"
 FIGURES_DIR: Path = PROJECT_ROOT / "figures"
-
 
 def recordings_dir() -> Path:
     """Folder for .rrd files: ``TACTILE_RECORDINGS`` if set (tests use a temporary folder),
@@ -126,23 +177,142 @@ def recordings_dir() -> Path:
     return path
 
 
+RERUN_OFF_VALUES: frozenset[str] = frozenset({"off", "0", "false", "no", "none", "disabled"})
+RERUN_ON_VALUES: frozenset[str] = frozenset({"", "on", "1", "true", "yes", "enabled"})
+
+
 def rerun_enabled() -> bool:
-    """False when ``TACTILE_RERUN=off`` (also ``0``, ``false``, ``no``)."""
-    return os.environ.get("TACTILE_RERUN", "on").strip().lower() not in {"off", "0", "false", "no"}
+    """Whether rerun logging is on, from ``TACTILE_RERUN`` (unset: on).
+
+    Off: ``off``, ``0``, ``false``, ``no``, ``none``, ``disabled``; on: ``on``, ``1``, ``true``,
+    ``yes``, ``enabled`` (any case).
+
+    Raises
+    ------
+    ValueError
+        For any other value (a typo must not record), listing the valid ones.
+    """
+    value = os.environ.get("TACTILE_RERUN", "on").strip().lower()
+    if value in RERUN_OFF_VALUES:
+        return False
+    if value in RERUN_ON_VALUES:
+        return True
+    raise ValueError(
+        f"TACTILE_RERUN must be one of {', '.join(sorted(RERUN_ON_VALUES - {''}))} (on) or "
+        f"{', '.join(sorted(RERUN_OFF_VALUES))} (off); received {os.environ.get('TACTILE_RERUN')!r}")
+
+
+def _temp_pattern(path: Path):
+    import re
+
+    return re.compile(re.escape("." + path.name) + r"\.(\d+)\.[A-Za-z0-9_]+\.tmp$")
+
+
+def _pid_alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OSError):
+        return True
+    return True
+
+
+def sweep_stale_temps(path: str | Path) -> list[Path]:
+    """Remove the library's stale temporary files for ``path``: ``.<name>.<pid>.<random>.tmp`` in
+    its folder whose writing process no longer runs (killed mid-write). Returns the removed paths."""
+    path = Path(path)
+    pat = _temp_pattern(path)
+    removed = []
+    try:
+        entries = list(path.parent.iterdir())
+    except OSError:
+        return removed
+    for p in entries:
+        m = pat.match(p.name)
+        if m and not _pid_alive(int(m.group(1))):
+            try:
+                p.unlink()
+                removed.append(p)
+            except OSError:
+                pass
+    return removed
+
+
+def live_temps(path: str | Path) -> list[Path]:
+    """Temporary files for ``path`` whose writing process still runs (another open writer)."""
+    path = Path(path)
+    pat = _temp_pattern(path)
+    out = []
+    try:
+        entries = list(path.parent.iterdir())
+    except OSError:
+        return out
+    for p in entries:
+        m = pat.match(p.name)
+        if m and _pid_alive(int(m.group(1))):
+            out.append(p)
+    return out
+
+
+def temp_path_for(path: str | Path) -> Path:
+    """A fresh temporary path beside ``path``, named ``.<name>.<pid>.<random>.tmp`` (git-ignored;
+    :func:`sweep_stale_temps` removes it if its process dies). Sweeps stale ones first."""
+    import secrets
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    sweep_stale_temps(path)
+    return path.parent / f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
+
+
+class atomic_path:
+    """Context manager: write a file through a temporary path, moved onto ``path`` on success.
+
+    ``with atomic_path("rec.h5") as tmp: write(tmp)`` — on an exception the temporary file is
+    removed and ``path`` is left as it was; on success the file gets mode 0644 and replaces ``path``.
+    """
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self.tmp: Path | None = None
+
+    def __enter__(self) -> Path:
+        self.tmp = temp_path_for(self.path)
+        return self.tmp
+
+    def __exit__(self, exc_type, exc, tb) -> bool:
+        assert self.tmp is not None
+        if exc_type is not None:
+            self.tmp.unlink(missing_ok=True)
+            return False
+        try:
+            with open(self.tmp, "rb") as fh:
+                os.fsync(fh.fileno())
+            os.chmod(self.tmp, 0o644)
+            os.replace(self.tmp, self.path)
+        except BaseException:
+            self.tmp.unlink(missing_ok=True)
+            raise
+        return False
 
 
 def atomic_write(path: str | Path, data: bytes) -> Path:
     """Write ``data`` to ``path`` atomically: a temporary file in the same folder, fsync, rename.
 
     A reader never sees a half-written file, and an interrupted write leaves the old file intact.
+    The temporary file is named ``.<name>.<pid>.<random>.tmp`` (git-ignored); it is removed when
+    the write fails, and one left by a killed process is swept on the next write of ``path``.
     The file gets mode 0644 (``mkstemp`` alone would make it 0600).
     """
     path = Path(path)
-    if not isinstance(data, (bytes, bytearray)):
+    if not isinstance(data, (bytes, bytearray, memoryview)):
         raise TypeError(f"data must be bytes; received {type(data).__name__}")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name, suffix=".tmp")
+    tmp = temp_path_for(path)
     try:
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
             fh.flush()
@@ -150,6 +320,6 @@ def atomic_write(path: str | Path, data: bytes) -> Path:
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        tmp.unlink(missing_ok=True)
         raise
     return path

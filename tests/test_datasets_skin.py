@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tactile_lib.datasets import DatasetError, load_dataset
+from tactile_lib.datasets import DatasetError, dataset_paths, load_dataset
 from tactile_lib.experiments import skin_datasets as skin
 
 
@@ -18,7 +18,8 @@ def small(tmp_path_factory):
 
 def test_regeneration_is_bit_identical_for_any_n_jobs(small):
     a, b = small
-    assert (a / "kaboli_attl.npz").read_bytes() == (b / "kaboli_attl.npz").read_bytes()
+    for pa, pb in zip(dataset_paths("kaboli_attl", a), dataset_paths("kaboli_attl", b)):
+        assert pa.name == pb.name and pa.read_bytes() == pb.read_bytes()
 
 
 def test_small_subset_contents(small):
@@ -37,11 +38,12 @@ def test_small_subset_contents(small):
 
 def test_corrupted_file_is_refused(small, tmp_path):
     src = small[0]
-    for ext in ("npz", "json"):
-        (tmp_path / f"kaboli_attl.{ext}").write_bytes((src / f"kaboli_attl.{ext}").read_bytes())
-    data = bytearray((tmp_path / "kaboli_attl.npz").read_bytes())
+    for p in dataset_paths("kaboli_attl", src):
+        (tmp_path / p.name).write_bytes(p.read_bytes())
+    npz = dataset_paths("kaboli_attl", tmp_path)[0]
+    data = bytearray(npz.read_bytes())
     data[len(data) // 2] ^= 0xFF
-    (tmp_path / "kaboli_attl.npz").write_bytes(bytes(data))
+    npz.write_bytes(bytes(data))
     with pytest.raises(DatasetError, match="checksum"):
         load_dataset("kaboli_attl", folder=tmp_path)
 

@@ -1,3 +1,5 @@
+import os
+
 import numpy as np
 import pytest
 
@@ -81,3 +83,110 @@ def test_atomic_write(tmp_path):
     assert [p.name for p in target.parent.iterdir()] == ["f.bin"]
     with pytest.raises(TypeError, match="bytes"):
         runtime.atomic_write(target, "text")
+
+
+@pytest.mark.parametrize("value", ["off", "OFF", "0", "false", "no", "none", "None", "disabled", " off "])
+def test_rerun_off_spellings(monkeypatch, value):
+    monkeypatch.setenv("TACTILE_RERUN", value)
+    assert runtime.rerun_enabled() is False
+
+
+@pytest.mark.parametrize("value", ["of", "offf", "nope", "2"])
+def test_rerun_typo_is_rejected_with_the_valid_list(monkeypatch, value):
+    monkeypatch.setenv("TACTILE_RERUN", value)
+    with pytest.raises(ValueError, match="TACTILE_RERUN.*disabled"):
+        runtime.rerun_enabled()
+
+
+@pytest.mark.parametrize("bad", [5, 1.0, ["paper"], b"paper"])
+def test_resolve_scale_rejects_non_strings(bad):
+    with pytest.raises(TypeError, match="scale must be a string"):
+        runtime.resolve_scale(bad)
+
+
+def test_resolve_scale_is_case_insensitive():
+    assert runtime.resolve_scale("PAPER") == "paper"
+
+
+def _dead_pid() -> int:
+    import subprocess
+    import sys
+
+    p = subprocess.Popen([sys.executable, "-c", "pass"])
+    p.wait()
+    return p.pid
+
+
+def test_atomic_write_sweeps_stale_temps_of_dead_writers(tmp_path):
+    target = tmp_path / "f.bin"
+    stale = tmp_path / f".f.bin.{_dead_pid()}.deadbeef.tmp"
+    stale.write_bytes(b"half")
+    live = tmp_path / f".f.bin.{os.getpid()}.cafe0000.tmp"      # a writer of this process: kept
+    live.write_bytes(b"in flight")
+    other = tmp_path / ".g.bin.1.x.tmp"                          # another file's temp: untouched
+    other.write_bytes(b"")
+    runtime.atomic_write(target, b"abc")
+    assert not stale.exists() and live.exists() and other.exists()
+
+
+def test_atomic_write_cleans_up_when_the_write_fails(tmp_path, monkeypatch):
+    def boom(*a, **k):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(runtime.os, "replace", boom)
+    with pytest.raises(OSError, match="No space"):
+        runtime.atomic_write(tmp_path / "f.bin", b"abc")
+    assert list(tmp_path.iterdir()) == []
+
+
+_KILLED_WRITER = """
+import os, sys
+from tactile_lib import runtime
+runtime.os.replace = lambda *a: os._exit(9)      # SIGKILL-like death between write and rename
+runtime.atomic_write(sys.argv[1], b"new")
+"""
+
+
+def test_killed_writer_leaves_an_ignored_temp_that_the_next_write_sweeps(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    target = tmp_path / "f.bin"
+    runtime.atomic_write(target, b"old")
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
+    r = subprocess.run([sys.executable, "-c", _KILLED_WRITER, str(target)], env=env, capture_output=True)
+    assert r.returncode == 9, r.stderr.decode()
+    temps = [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+    assert len(temps) == 1 and target.read_bytes() == b"old"
+    root = Path(__file__).resolve().parents[1]
+    ignored = subprocess.run(["git", "check-ignore", "-q", f"datasets/{temps[0].name}"], cwd=root)
+    assert ignored.returncode == 0, "the library's temp files must be git-ignored"
+    runtime.atomic_write(target, b"new")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f.bin"] and target.read_bytes() == b"new"
+
+
+def test_atomic_path_removes_the_temp_on_error(tmp_path):
+    target = tmp_path / "rec.h5"
+    with pytest.raises(RuntimeError):
+        with runtime.atomic_path(target) as tmp:
+            tmp.write_bytes(b"partial")
+            raise RuntimeError("midway")
+    assert list(tmp_path.iterdir()) == []
+    with runtime.atomic_path(target) as tmp:
+        tmp.write_bytes(b"done")
+    assert target.read_bytes() == b"done" and target.stat().st_mode & 0o777 == 0o644
+
+
+def test_find_workbook(tmp_path, monkeypatch):
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    monkeypatch.delenv("TACTILE_HOME", raising=False)
+    monkeypatch.delenv("TACTILE_ROOT", raising=False)
+    assert runtime.find_workbook(root / "notebooks") == root
+    monkeypatch.setenv("TACTILE_HOME", str(tmp_path))
+    assert runtime.find_workbook(root) == tmp_path.resolve()
+    monkeypatch.setenv("TACTILE_HOME", str(tmp_path / "nope"))
+    with pytest.raises(ValueError, match="TACTILE_HOME"):
+        runtime.find_workbook()
