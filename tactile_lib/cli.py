@@ -27,7 +27,8 @@ import os
 import subprocess
 import sys
 
-from .runtime import NOTEBOOKS_DIR, SCALES
+# The runtime (which reads TACTILE_SCALE and raises on a bad value) is imported inside main(), so a
+# bad environment gives a one-line error, not a traceback.
 
 #: dataset name -> "module:function" that regenerates it in datasets/ with its committed seed
 DATASET_GENERATORS: dict[str, str] = {
@@ -47,7 +48,10 @@ def _cmd_run(args) -> int:
         print(f"tactile-workbook run: {exc}", file=sys.stderr)
         return 2
     if not notebooks:
-        print("tactile-workbook run: no notebooks found in notebooks/", file=sys.stderr)
+        from .runtime import NOTEBOOKS_DIR, WORKBOOK_FOUND
+
+        why = "" if WORKBOOK_FOUND else " (no workbook folder found: set TACTILE_HOME to the checkout)"
+        print(f"tactile-workbook run: no notebooks found in {NOTEBOOKS_DIR}{why}", file=sys.stderr)
         return 2
     claims = []
     for nb in notebooks:
@@ -63,14 +67,21 @@ def _cmd_run(args) -> int:
     print()
     print("Scoreboard of registered claims (measured in this run)")
     print(format_scoreboard(claims))
-    print(f"\nExecuted notebooks: {EXECUTED_DIR}/ · recordings: see `rerun recordings/<name>.rrd`")
+    from .runtime import recordings_dir
+
+    print(f"\nExecuted notebooks: {EXECUTED_DIR.resolve()}/ · replay a run: `rerun {recordings_dir().resolve()}/<name>.rrd`")
     return 0
 
 
 def _cmd_bench(args) -> int:
     from .bench import format_bench, run_benchmarks
 
-    print(format_bench(run_benchmarks(args.chapters or None, quick=args.quick)))
+    try:
+        rows = run_benchmarks(args.chapters or None, quick=args.quick)
+    except ValueError as exc:
+        print(f"tactile-workbook bench: {exc}", file=sys.stderr)
+        return 2
+    print(format_bench(rows))
     return 0
 
 
@@ -92,6 +103,8 @@ def _cmd_datasets(args) -> int:
 
 
 def _cmd_lab(args) -> int:
+    from .runtime import NOTEBOOKS_DIR
+
     cmd = [sys.executable, "-m", "jupyterlab", f"--notebook-dir={NOTEBOOKS_DIR}"]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         cmd.append("--allow-root")  # containers and CI machines often run as root
@@ -120,12 +133,24 @@ def _cmd_refresh(args) -> int:
     return 0
 
 
+def _scale_arg(value: str) -> str:
+    from .runtime import resolve_scale
+
+    try:
+        return resolve_scale(value)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc).replace("TACTILE_SCALE", "--scale")) from None
+
+
 def build_parser() -> argparse.ArgumentParser:
+    from .runtime import SCALE, SCALES
+
     parser = argparse.ArgumentParser(prog="tactile-workbook", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="execute the workbook's notebooks and print the claims scoreboard")
     run.add_argument("notebooks", nargs="*", help="notebook names or numbers (default: all, in order)")
-    run.add_argument("--scale", choices=SCALES, default=os.environ.get("TACTILE_SCALE") or "default")
+    run.add_argument("--scale", type=_scale_arg, default=SCALE, metavar="{" + ",".join(SCALES) + "}",
+                     help="default: TACTILE_SCALE, else 'default'")
     run.add_argument("--timeout", type=int, default=1800, help="per-cell timeout, s")
     run.set_defaults(func=_cmd_run)
     bench = sub.add_parser("bench", help="print the benchmark ratio table")
@@ -144,13 +169,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    try:
+        from . import runtime  # noqa: F401  (reads TACTILE_SCALE)
+
+        runtime.rerun_enabled()  # a TACTILE_RERUN typo is an error before anything runs
+    except ValueError as exc:
+        print(f"tactile-workbook: {exc}", file=sys.stderr)
+        return 2
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:
         return int(exc.code or 0)
-    if getattr(args, "scale", None) and args.scale not in SCALES:
-        parser.error(f"--scale must be one of {', '.join(SCALES)}")
     return args.func(args)
 
 

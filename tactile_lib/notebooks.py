@@ -12,7 +12,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from .runtime import NOTEBOOKS_DIR, PROJECT_ROOT, SCALES, resolve_scale
+from .runtime import NOTEBOOKS_DIR, PROJECT_ROOT, SCALES, WORKBOOK_FOUND, resolve_scale
 
 __all__ = [
     "CHECK_MARK",
@@ -40,16 +40,28 @@ def list_notebooks(folder: str | Path | None = None) -> list[Path]:
 def resolve_notebooks(names: list[str] | None, folder: str | Path | None = None) -> list[Path]:
     """Map user-given names (``02``, ``02_pretouch_exploration``, ``…ipynb`` or a path) to notebooks.
 
+    A name with a folder part (``path/to/02_x.ipynb``) is that file, which must exist; a bare name
+    is looked up among the workbook's notebooks.
+
     Raises
     ------
     ValueError
-        For a name that matches no notebook (or several), listing the valid names.
+        For a path that does not exist, or a name that matches no notebook (or several), listing the
+        valid names.
     """
     available = list_notebooks(folder)
     if not names:
         return available
     out = []
     for name in names:
+        if not isinstance(name, (str, Path)) or not str(name).strip():
+            raise ValueError(f"notebook names must be non-empty strings; received {name!r}")
+        given = Path(name).expanduser()
+        if given.parent != Path(".") or given.is_absolute():
+            if not given.is_file() or given.suffix != ".ipynb":
+                raise ValueError(f"{str(name)!r}: no notebook file at {given.resolve()}")
+            out.append(given.resolve())
+            continue
         stem = Path(name).name.removesuffix(".ipynb")
         hits = [p for p in available if p.stem == stem] or [p for p in available if p.stem.split("_", 1)[0] == stem]
         if len(hits) != 1:
@@ -125,9 +137,10 @@ def execute_notebook(path: str | Path, *, scale: str = "default", timeout: int =
                      out_dir: str | Path | None = None) -> NotebookRun:
     """Execute one notebook headless with nbclient, in its own folder, at ``scale``.
 
-    The kernel inherits ``TACTILE_SCALE``, ``TACTILE_NOTEBOOK`` (the stem) and
-    ``TACTILE_CLAIMS_FILE`` (``<out_dir>/claims/<stem>.json``, emptied first). The executed copy
-    is written to ``<out_dir>/<stem>.ipynb`` even when a cell fails.
+    The kernel is started with an environment that sets ``TACTILE_SCALE``, ``TACTILE_NOTEBOOK``
+    (the stem) and ``TACTILE_CLAIMS_FILE`` (``<out_dir>/claims/<stem>.json``, emptied first) —
+    passed to the kernel explicitly; this process's ``os.environ`` is not changed. The executed
+    copy is written to ``<out_dir>/<stem>.ipynb`` even when a cell fails.
     """
     import nbformat
     from nbclient import NotebookClient
@@ -136,7 +149,7 @@ def execute_notebook(path: str | Path, *, scale: str = "default", timeout: int =
     path = Path(path)
     if not path.exists():
         raise FileNotFoundError(f"no notebook at {path}")
-    if scale not in SCALES:
+    if not isinstance(scale, str) or scale.strip().lower() not in SCALES:
         raise ValueError(f"scale must be one of {', '.join(SCALES)}; received {scale!r}")
     out_dir = Path(out_dir) if out_dir is not None else EXECUTED_DIR
     (out_dir / "claims").mkdir(parents=True, exist_ok=True)
@@ -144,23 +157,22 @@ def execute_notebook(path: str | Path, *, scale: str = "default", timeout: int =
     claims.unlink(missing_ok=True)
     executed = out_dir / f"{path.stem}.ipynb"
     nb = nbformat.read(path, as_version=4)
-    saved = {k: os.environ.get(k) for k in ("TACTILE_SCALE", "TACTILE_NOTEBOOK", "TACTILE_CLAIMS_FILE")}
-    os.environ.update(TACTILE_SCALE=resolve_scale(scale), TACTILE_NOTEBOOK=path.stem, TACTILE_CLAIMS_FILE=str(claims))
-    os.environ.setdefault("MPLBACKEND", "Agg")
+    env = {**os.environ, "TACTILE_SCALE": resolve_scale(scale), "TACTILE_NOTEBOOK": path.stem,
+           "TACTILE_CLAIMS_FILE": str(claims.resolve())}
+    env.setdefault("MPLBACKEND", "Agg")
+    if WORKBOOK_FOUND and "TACTILE_HOME" not in env and "TACTILE_ROOT" not in env:
+        env["TACTILE_HOME"] = str(PROJECT_ROOT)        # a notebook outside the checkout finds its data
     t0 = time.perf_counter()
     ok, error = True, ""
     try:
         client = NotebookClient(nb, timeout=timeout, kernel_name="python3",
                                 resources={"metadata": {"path": str(path.parent)}})
-        client.execute()
+        client.execute(env=env)
     except CellExecutionError as exc:
         ok, error = False, str(exc)
+    except Exception as exc:  # a dead kernel, a timeout outside a cell: a failed run, never a pass
+        ok, error = False, f"{type(exc).__name__}: {exc}"
     finally:
-        for k, v in saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
         nbformat.write(nb, executed)
     return NotebookRun(path, executed, claims, time.perf_counter() - t0, ok, error)
 

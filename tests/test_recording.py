@@ -109,3 +109,117 @@ def test_probability_colors_monotone():
     c = R.probability_colors(np.array([0.0, 0.5, 1.0]))
     assert c.dtype == np.uint8 and c.shape == (3, 4)
     assert c[0, 0] < c[1, 0] < c[2, 0] and c[0, 2] > c[2, 2]
+
+
+# ------------------------------------------------------------------ nothing lost (issue 10 items 6-7)
+
+def test_previous_recording_survives_until_close(tmp_path):
+    good = _write_demo(tmp_path)
+    before = good.read_bytes()
+    rec = R.start_recording("unit_demo", folder=tmp_path)
+    rec.log_scalar("learning/accuracy", 0.9, step=0)
+    assert good.read_bytes() == before, "a new run must not truncate the previous recording"
+    rec.close()
+    assert good.read_bytes() != before and "/learning/accuracy" in R.read_entity_paths(good)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["unit_demo.rrd"]
+
+
+_KILLED_RUN = """
+import os, sys
+from tactile_lib import recording as R
+rec = R.start_recording("unit_demo", folder=sys.argv[1])
+rec.log_scalar("learning/accuracy", 0.1, step=0)
+os._exit(9)
+"""
+
+
+def test_killed_run_keeps_the_old_file_and_its_temp_is_swept(tmp_path):
+    good = _write_demo(tmp_path)
+    before = good.read_bytes()
+    env = {**__import__("os").environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1]), "TACTILE_RERUN": "on"}
+    r = subprocess.run([sys.executable, "-c", _KILLED_RUN, str(tmp_path)], env=env, capture_output=True)
+    assert r.returncode == 9, r.stderr.decode()
+    assert good.read_bytes() == before
+    assert "/skin/cell_0/force" in R.read_entity_paths(good)
+    rec = R.start_recording("unit_demo", folder=tmp_path)       # the dead run's temp does not block
+    rec.close()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["unit_demo.rrd"]
+
+
+def test_second_open_recording_of_a_stem_is_refused(tmp_path):
+    rec = R.start_recording("twice", folder=tmp_path)
+    with pytest.raises(R.RecordingError, match="already open"):
+        R.start_recording("twice", folder=tmp_path)
+    other = R.start_recording("another", folder=tmp_path)     # another stem is fine
+    other.close()
+    rec.close()
+    R.start_recording("twice", folder=tmp_path).close()         # after close it may reopen
+
+
+class _StuckStream:
+    def flush(self, timeout_sec):
+        raise RuntimeError(f"flush timed out after {timeout_sec} s")
+
+    def disconnect(self):
+        pass
+
+
+def test_close_raises_instead_of_hanging_on_a_failing_flush(tmp_path):
+    good = _write_demo(tmp_path)
+    before = good.read_bytes()
+    rec = R.start_recording("unit_demo", folder=tmp_path)
+    real = rec._rec
+    rec._rec = _StuckStream()
+    rec._finalizer.detach()
+    with pytest.raises(R.RecordingError, match="disk full.*TACTILE_RERUN=off"):
+        rec.close(timeout=0.01)
+    real.disconnect()
+    assert good.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["unit_demo.rrd"]
+
+
+def test_read_only_folder_gives_a_clear_error(tmp_path):
+    import os
+
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o555)
+    try:
+        if os.access(ro, os.W_OK):
+            pytest.skip("running as a user that can write read-only folders")
+        with pytest.raises(R.RecordingError, match="read-only.*TACTILE_RERUN=off"):
+            R.start_recording("ro_demo", folder=ro)
+    finally:
+        ro.chmod(0o755)
+
+
+def test_read_only_folder_as_root_is_reported(tmp_path, monkeypatch):
+    monkeypatch.setattr(R.os, "access", lambda *a: False)
+    with pytest.raises(R.RecordingError, match="read-only.*TACTILE_RECORDINGS"):
+        R.start_recording("ro_demo", folder=tmp_path)
+
+
+@pytest.mark.parametrize("value", ["of", "disable"])
+def test_rerun_typo_does_not_record(monkeypatch, tmp_path, value):
+    monkeypatch.setenv("TACTILE_RERUN", value)
+    with pytest.raises(ValueError, match="TACTILE_RERUN"):
+        R.start_recording("typo", folder=tmp_path)
+    assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize("method,arg,exc", [("set_sim_time", float("nan"), ValueError),
+                                            ("set_sim_time", float("inf"), ValueError),
+                                            ("set_sim_time", "soon", TypeError),
+                                            ("set_step", -1, ValueError), ("set_step", 1.5, ValueError),
+                                            ("set_step", True, ValueError)])
+def test_timeline_bad_input(tmp_path, method, arg, exc, monkeypatch):
+    monkeypatch.setenv("TACTILE_RERUN", "off")
+    rec = R.start_recording("bad_time", folder=tmp_path)
+    with pytest.raises(exc):
+        getattr(rec, method)(arg)
+
+
+@pytest.mark.parametrize("p", [float("nan"), [0.5, float("inf")]])
+def test_probability_colors_rejects_non_finite(p):
+    with pytest.raises(ValueError, match="finite"):
+        R.probability_colors(p)

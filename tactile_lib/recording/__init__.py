@@ -12,20 +12,28 @@ Conventions (DESIGN.md, Recordings)
   :mod:`.active` 03–04, :mod:`.grasp` 07, ...) holds its ``blueprint()`` and ``log_*`` functions;
   a notebook passes its layout explicitly: ``start_recording(stem, blueprint=module.blueprint())``.
   Nothing registers at import time;
-* ``TACTILE_RERUN=off`` turns every call into a no-op. Nothing here ever spawns a viewer: open a
-  file with ``rerun recordings/<stem>.rrd``.
+* ``TACTILE_RERUN=off`` (or ``0``, ``false``, ``no``, ``none``, ``disabled``) turns every call into a
+  no-op; an unknown value is an error. Nothing here ever spawns a viewer: open a file with
+  ``rerun <path>`` (:attr:`Recording.path` is absolute);
+* a run writes to a temporary file beside ``<stem>.rrd`` and moves it into place on
+  :meth:`Recording.close`: a killed run leaves the previous good recording untouched, and a second
+  open recording of the same stem (in any process) is refused. ``close`` flushes with a bounded
+  timeout (:data:`FLUSH_TIMEOUT_S`) and raises :class:`RecordingError` instead of hanging on a full
+  disk.
 
 The library only writes files. Arrays in, entities out — every helper accepts plain numpy arrays.
 """
 
 from __future__ import annotations
 
+import os
 import uuid
+import weakref
 from pathlib import Path
 
 import numpy as np
 
-from ..runtime import recordings_dir, rerun_enabled
+from ..runtime import live_temps, recordings_dir, rerun_enabled, temp_path_for
 
 __all__ = [
     "APPLICATION_ID",
@@ -34,7 +42,18 @@ __all__ = [
     "recording_id_for",
     "probability_colors",
     "read_entity_paths",
+    "RecordingError",
+    "FLUSH_TIMEOUT_S",
 ]
+
+#: Seconds :meth:`Recording.close` waits for rerun to flush before raising (a full disk).
+FLUSH_TIMEOUT_S: float = 60.0
+
+_REMEDY = "set TACTILE_RERUN=off to run without recording, or TACTILE_RECORDINGS=<folder> to write elsewhere"
+
+
+class RecordingError(OSError):
+    """A recording cannot be started, written or closed (the message names the file and the remedy)."""
 
 APPLICATION_ID = "tactile_workbook"
 _NAMESPACE = uuid.UUID("6f6e0f3c-3a55-4b7a-9b8e-7461637469c1")
@@ -47,7 +66,10 @@ def recording_id_for(stem: str) -> str:
 
 def probability_colors(p: np.ndarray) -> np.ndarray:
     """Map probabilities in [0, 1] to RGBA uint8 colours (blue = free, red = occupied, alpha ∝ p)."""
-    p = np.clip(np.asarray(p, dtype=float), 0.0, 1.0)
+    p = np.asarray(p, dtype=float)
+    if not np.all(np.isfinite(p)):
+        raise ValueError("p must be finite probabilities in [0, 1]; it contains NaN or inf")
+    p = np.clip(p, 0.0, 1.0)
     rgba = np.empty(p.shape + (4,), dtype=np.uint8)
     rgba[..., 0] = (255 * p).astype(np.uint8)
     rgba[..., 1] = (60 * (1 - p)).astype(np.uint8)
@@ -74,10 +96,14 @@ class Recording:
     :meth:`set_sim_time`; the logging helpers also take ``step=`` / ``sim_time=`` keywords.
     """
 
-    def __init__(self, stem: str, path: Path | None, stream) -> None:
+    def __init__(self, stem: str, path: Path | None, stream, tmp: Path | None = None) -> None:
         self.stem = stem
         self.path = path
         self._rec = stream
+        self._tmp = tmp
+        # a recording never closed (the process exits) is still finalised and moved into place
+        self._finalizer = (weakref.finalize(self, _finish, stream, tmp, path, FLUSH_TIMEOUT_S)
+                           if stream is not None else None)
 
     # ------------------------------------------------------------------ state
     @property
@@ -96,23 +122,44 @@ class Recording:
     def __exit__(self, *exc):
         self.close()
 
-    def close(self) -> Path | None:
-        """Flush and close the file; returns its path (``None`` when disabled)."""
+    def close(self, *, timeout: float | None = None) -> Path | None:
+        """Flush, close and move the file into place; returns its path (``None`` when disabled).
+
+        Parameters
+        ----------
+        timeout : float, optional
+            Seconds to wait for the flush (default :data:`FLUSH_TIMEOUT_S`).
+
+        Raises
+        ------
+        RecordingError
+            When the flush does not finish in time or the file cannot be written or moved (a full
+            disk, a read-only folder); the previous recording at :attr:`path` is left untouched.
+        """
         if self._rec is not None:
-            self._rec.flush()
-            self._rec.disconnect()
-            self._rec = None
+            stream, self._rec = self._rec, None
+            if self._finalizer is not None:
+                self._finalizer.detach()
+            _finish(stream, self._tmp, self.path, FLUSH_TIMEOUT_S if timeout is None else float(timeout))
         return self.path
 
     def set_step(self, step: int) -> None:
-        """Set the ``step`` sequence timeline."""
+        """Set the ``step`` sequence timeline (a non-negative integer)."""
+        if isinstance(step, bool) or not isinstance(step, (int, np.integer)) or step < 0:
+            raise ValueError(f"step must be a non-negative integer; received {step!r}")
         if self._rec is not None:
             self._rec.set_time("step", sequence=int(step))
 
     def set_sim_time(self, seconds: float) -> None:
-        """Set the ``sim_time`` timeline (seconds)."""
+        """Set the ``sim_time`` timeline (seconds, finite)."""
+        try:
+            t = float(seconds)
+        except (TypeError, ValueError):
+            raise TypeError(f"seconds must be a number of seconds; received {type(seconds).__name__}") from None
+        if not np.isfinite(t):
+            raise ValueError(f"seconds must be finite; received {seconds!r}")
         if self._rec is not None:
-            self._rec.set_time("sim_time", duration=float(seconds))
+            self._rec.set_time("sim_time", duration=t)
 
     def _time(self, step, sim_time) -> None:
         if step is not None:
@@ -301,8 +348,35 @@ class Recording:
         self.log(entity_path, rr.Tensor(m), step=step, sim_time=sim_time)
 
 
+def _finish(stream, tmp: Path | None, path: Path | None, timeout: float) -> None:
+    """Flush ``stream`` (bounded), disconnect it and move ``tmp`` onto ``path``."""
+    try:
+        try:
+            stream.flush(timeout_sec=float(timeout))
+        except Exception as exc:  # rerun raises on timeout and on write errors
+            raise RecordingError(
+                f"recording {path}: flushing to {tmp} failed or did not finish in {timeout:g} s "
+                f"({type(exc).__name__}: {exc}) — is the disk full? The previous recording is untouched; "
+                f"{_REMEDY}") from None
+        finally:
+            try:
+                stream.disconnect()
+            except Exception:
+                pass
+        if tmp is not None and path is not None:
+            try:
+                os.chmod(tmp, 0o644)
+                os.replace(tmp, path)
+            except OSError as exc:
+                raise RecordingError(f"recording {path}: cannot move {tmp} into place ({exc.strerror or exc}); "
+                                     f"{_REMEDY}") from None
+    finally:
+        if tmp is not None:
+            tmp.unlink(missing_ok=True)
+
+
 def start_recording(stem: str, *, blueprint=None, folder: str | Path | None = None) -> Recording:
-    """Start the recording of one run, written to ``<folder>/<stem>.rrd``.
+    """Start the recording of one run, written to ``<folder>/<stem>.rrd`` when it is closed.
 
     Parameters
     ----------
@@ -316,20 +390,47 @@ def start_recording(stem: str, *, blueprint=None, folder: str | Path | None = No
     Returns
     -------
     Recording
-        A no-op recording (``enabled`` False, ``path`` None) when ``TACTILE_RERUN=off``.
+        A no-op recording (``enabled`` False, ``path`` None) when ``TACTILE_RERUN`` is off.
+        Until :meth:`Recording.close` the data goes to a temporary file beside the target; the
+        previous ``<stem>.rrd`` stays as it was.
+
+    Raises
+    ------
+    RecordingError
+        When a recording of the same stem is already open in that folder (in this or another
+        process), or the folder cannot be written (the message says what to do).
+    ValueError
+        For a bad stem or an unknown ``TACTILE_RERUN`` value.
     """
-    if not isinstance(stem, str) or not stem or "/" in stem or "\\" in stem:
+    if not isinstance(stem, str) or not stem or "/" in stem or "\\" in stem or stem.startswith("."):
         raise ValueError(f"stem must be a non-empty file stem without slashes; received {stem!r}")
     if not rerun_enabled():
         return Recording(stem, None, None)
     import rerun as rr
 
-    folder = Path(folder) if folder is not None else recordings_dir()
-    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        folder = Path(folder).resolve() if folder is not None else recordings_dir().resolve()
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise RecordingError(f"cannot create the recordings folder {folder} ({exc.strerror or exc}); {_REMEDY}") from None
     path = folder / f"{stem}.rrd"
+    if not os.access(folder, os.W_OK):
+        raise RecordingError(f"cannot write recording {path}: the folder is read-only; {_REMEDY}")
+    tmp = temp_path_for(path)                      # also sweeps temp files of killed runs
+    others = [p for p in live_temps(path) if p != tmp]
+    if others:
+        raise RecordingError(
+            f"a recording of {stem!r} is already open ({others[0].name} in {folder}); close it first "
+            "(rec.close()) — two open recordings of one stem would lose the first one's data")
     stream = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id_for(stem), send_properties=False)
-    stream.save(path, default_blueprint=blueprint)
-    return Recording(stem, path, stream)
+    try:
+        stream.save(tmp, default_blueprint=blueprint)
+    except (RuntimeError, OSError) as exc:
+        tmp.unlink(missing_ok=True)
+        raise RecordingError(f"cannot write recording {path} ({type(exc).__name__}: {exc}); {_REMEDY}") from None
+    if not tmp.exists():                            # rerun creates the file on save
+        tmp.touch()
+    return Recording(stem, path, stream, tmp)
 
 
 def read_entity_paths(path: str | Path) -> set[str]:
