@@ -75,23 +75,105 @@ def test_constant_features_give_an_input_independent_model():
     np.testing.assert_allclose(P[0], 1 / 3, atol=1e-9)
 
 
-def test_bad_inputs():
-    X, y, _ = _blobs(3, 4, 2, 1.0, 0)
-    with pytest.raises(ValueError, match="at least two classes"):
-        OneVsAllGPC().fit(X, np.zeros(len(X)))
-    Xn = X.copy()
-    Xn[0, 0] = np.nan
-    with pytest.raises(ValueError, match="NaN"):
-        OneVsAllGPC().fit(Xn, y)
-    with pytest.raises(ValueError, match="shape"):
-        OneVsAllGPC().fit(X, y[:-1])
-    with pytest.raises(ValueError, match="both amplitude and length_scale"):
-        OneVsAllGPC(amplitude=1.0).fit(X, y)
-    m = OneVsAllGPC().fit(X, y)
-    with pytest.raises(ValueError, match="2 features"):
+def _X():
+    return _blobs(3, 4, 2, 1.0, 0)[0]
+
+
+_Y = np.repeat(np.arange(3), 4)
+
+
+def _nan_x():
+    X = _X()
+    X[0, 0] = np.nan
+    return X
+
+
+BAD_FITS = {
+    "one class": (lambda: (_X(), np.zeros(12)), {}, ValueError, "at least two classes"),
+    "NaN in X": (lambda: (_nan_x(), _Y), {}, ValueError, "NaN"),
+    "y too short": (lambda: (_X(), _Y[:-1]), {}, ValueError, "inconsistent numbers of samples"),
+    "NaN label": (lambda: (_X(), np.where(np.arange(12) == 0, np.nan, _Y.astype(float))), {}, ValueError, "NaN"),
+    "continuous y": (lambda: (_X(), np.linspace(0, 1, 12)), {}, ValueError, "Unknown label type"),
+    "complex X": (lambda: (_X() + 1j, _Y), {}, ValueError, "[Cc]omplex"),
+    "empty X": (lambda: (np.zeros((0, 2)), np.zeros(0)), {}, ValueError, "0 sample"),
+    "1-D X": (lambda: (np.arange(12.0), _Y), {}, ValueError, "2D array"),
+    "amplitude only": (lambda: (_X(), _Y), {"amplitude": 1.0}, ValueError, "both amplitude and length_scale"),
+    "max_iter 0": (lambda: (_X(), _Y), {"max_iter": 0}, ValueError, "max_iter"),
+    "selection_samples 1": (lambda: (_X(), _Y), {"selection_samples": 1}, ValueError, "selection_samples"),
+    "min_per_class NaN": (lambda: (_X(), _Y), {"min_per_class": float("nan")}, ValueError, "min_per_class"),
+    "negative grid": (lambda: (_X(), _Y), {"amplitude_grid": [-1.0]}, ValueError, "positive"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_FITS))
+def test_bad_fit_inputs(case):
+    make, params, exc, match = BAD_FITS[case]
+    X, y = make()
+    with pytest.raises(exc, match=match):
+        OneVsAllGPC(**params).fit(X, y)
+
+
+def test_sparse_input_is_refused():
+    import scipy.sparse as sp
+
+    with pytest.raises(TypeError, match="[Ss]parse"):
+        OneVsAllGPC().fit(sp.csr_matrix(_X()), _Y)
+
+
+def test_predict_bad_inputs():
+    from sklearn.exceptions import NotFittedError
+
+    m = OneVsAllGPC().fit(_X(), _Y)
+    with pytest.raises(ValueError, match="X has 3 features, but OneVsAllGPC is expecting 2"):
         m.predict_proba(np.zeros((1, 3)))
-    with pytest.raises(AttributeError, match="not fitted"):
-        OneVsAllGPC().predict_proba(X)
+    with pytest.raises(NotFittedError, match="not fitted"):
+        OneVsAllGPC().predict_proba(_X())
+    with pytest.raises(NotFittedError):
+        OneVsAllGPC().predict(_X())
+
+
+def test_passes_sklearn_check_estimator():
+    from sklearn.utils.estimator_checks import check_estimator
+
+    failed = [c for c in check_estimator(OneVsAllGPC(), on_fail=None) if c["status"] == "failed"]
+    assert not failed, [(c["check_name"], str(c["exception"])[:200]) for c in failed]
+
+
+def test_huge_features_are_standardised_without_overflow():
+    X, y, Xt = _blobs(3, 6, 2, 3.0, 4)
+    small = OneVsAllGPC().fit(X, y)
+    big = OneVsAllGPC().fit(X * 1e200, y)
+    np.testing.assert_allclose(big.predict_proba(Xt * 1e200), small.predict_proba(Xt), atol=1e-9)
+    assert not np.allclose(big.predict_proba(Xt * 1e200), 1 / 3)
+    with pytest.raises(ValueError, match="overflow"):
+        OneVsAllGPC(standardize=False).fit(X * 1e200, y)
+
+
+def test_cholesky_path_and_precomputed_path_agree():
+    from tactile_lib.active import gp
+
+    X, y, Xt = _blobs(3, 8, 2, 1.0, 5)
+    a = OneVsAllGPC(amplitude=4.0, length_scale=1.0).fit(X, y)
+    old = gp._PRECOMPUTE_MAX_N
+    gp._PRECOMPUTE_MAX_N = 0
+    try:
+        b = OneVsAllGPC(amplitude=4.0, length_scale=1.0).fit(X, y)
+    finally:
+        gp._PRECOMPUTE_MAX_N = old
+    assert a.M_ is not None and b.M_ is None
+    np.testing.assert_allclose(a.predict_proba(Xt), b.predict_proba(Xt), atol=1e-12)
+
+
+def test_selection_on_a_subsample_only_for_large_sets():
+    X, y, _ = _blobs(4, 30, 3, 1.5, 6)                     # 120 samples
+    full = OneVsAllGPC().fit(X, y)
+    assert full.selected_ and full.selection_index_ is None
+    sub = OneVsAllGPC(selection_samples=40).fit(X, y)
+    assert sub.selection_index_.size == 40 and np.all(np.bincount(y[sub.selection_index_]) == 10)
+    assert sub.n_iter_ >= 1
+    again = OneVsAllGPC(selection_samples=40).fit(X, y)
+    np.testing.assert_array_equal(sub.selection_index_, again.selection_index_)
+    assert (sub.amplitude_, sub.length_scale_) == (again.amplitude_, again.length_scale_)
 
 
 def test_shannon_entropy_known_values():
@@ -99,3 +181,10 @@ def test_shannon_entropy_known_values():
     assert shannon_entropy(np.array([0.0, 1.0, 0.0])) == 0.0
     with pytest.raises(ValueError):
         shannon_entropy(np.array([np.nan, 1.0]))
+
+
+@pytest.mark.parametrize("bad,match", [([2.0, 3.0], r"\[0, 1\]"), ([0.2, 0.3], "sum to 1"), ([-0.5, 1.5], r"\[0, 1\]"),
+                                       ([], "non-empty"), (0.5, "non-empty")])
+def test_shannon_entropy_rejects_non_distributions(bad, match):
+    with pytest.raises(ValueError, match=match):
+        shannon_entropy(np.asarray(bad, dtype=float))

@@ -19,7 +19,15 @@ returns the same probabilities as scikit-learn (``tests/test_active_gp.py`` chec
   hyperparameters between re-selections ("reuse hyperparameters").
 
 scikit-learn optimises each binary problem's hyperparameters separately with L-BFGS; the
-shared grid choice is this workbook's cheaper stand-in for the paper's cross-validation.
+shared grid choice is this workbook's cheaper stand-in for the paper's cross-validation. The
+Newton step solves with the Cholesky factor it has already computed (``cho_solve``, as
+scikit-learn does), never with a second factorisation. On large training sets the grid is scored
+on a class-stratified subsample of ``selection_samples`` (default 300) samples — the final model
+is fitted on all of them — so a fit with selection costs about one full Laplace fit plus a
+fixed amount (``bench/ch03_active.py`` measures n = 1,000, 20 classes, 78 features beside
+scikit-learn). At the sizes of chapters 03–04 (n ≤ 300) every sample is used, as before.
+
+The estimator passes scikit-learn's ``check_estimator`` (``tests/test_active_gp.py``).
 
 The kernel is ``k(x, x') = amplitude * exp(-|x - x'|^2 / (2 length_scale^2))``, i.e.
 ``ConstantKernel(amplitude) * RBF(length_scale)`` in scikit-learn, on features standardised with
@@ -30,12 +38,16 @@ divided by 1, so a constant feature contributes nothing).
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import cho_solve
+from scipy.linalg import cho_solve, cholesky, solve_triangular
 from scipy.special import erf, expit
 from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.utils.multiclass import check_classification_targets
+from sklearn.utils.validation import check_is_fitted, validate_data
+
+from ..runtime import check_rng
 
 __all__ = ["OneVsAllGPC", "shannon_entropy", "check_features", "DEFAULT_AMPLITUDE_GRID",
-           "DEFAULT_LENGTH_SCALE_FACTORS"]
+           "DEFAULT_LENGTH_SCALE_FACTORS", "DEFAULT_SELECTION_SAMPLES"]
 
 # Williams & Barber's approximation of the logistic sigmoid by five error functions (as in
 # scikit-learn's _gpc.py, which reproduces GPML).
@@ -51,6 +63,11 @@ DEFAULT_LENGTH_SCALE_FACTORS: tuple[float, ...] = (0.1, 0.2, 0.35, 0.7, 1.4, 2.8
 FALLBACK_AMPLITUDE: float = 16.0
 #: fallback length scale, in units of the RMS spread of the scaled training features.
 FALLBACK_LENGTH_FACTOR: float = 0.5
+#: default size of the subsample the hyperparameter grid is scored on (larger training sets only).
+DEFAULT_SELECTION_SAMPLES: int = 300
+#: up to this many training samples the predictive-variance matrix is precomputed in ``fit``;
+#: above it ``predict_proba`` solves with the Cholesky factors instead (same numbers).
+_PRECOMPUTE_MAX_N = 600
 
 
 def check_features(name: str, X, *, n_features: int | None = None) -> np.ndarray:
@@ -84,34 +101,46 @@ def shannon_entropy(proba, axis: int = -1) -> np.ndarray:
     ndarray with ``axis`` removed. kaboli-ral §V-B1 (the entropy inside Eq. 4).
     """
     p = np.asarray(proba, dtype=float)
-    if not np.all(np.isfinite(p)) or np.any(p < 0):
-        raise ValueError("proba must be finite and non-negative")
+    if p.ndim == 0 or p.size == 0:
+        raise ValueError(f"proba must be a non-empty array of probabilities; received shape {p.shape}")
+    if not np.all(np.isfinite(p)) or np.any(p < 0) or np.any(p > 1):
+        raise ValueError("proba must hold finite probabilities in [0, 1]")
+    sums = p.sum(axis=axis)
+    if not np.allclose(sums, 1.0, atol=1e-6):
+        raise ValueError(f"proba must sum to 1 along axis {axis}; sums range over [{sums.min():.6g}, {sums.max():.6g}]")
     with np.errstate(divide="ignore", invalid="ignore"):
         terms = np.where(p > 0, p * np.log(np.where(p > 0, p, 1.0)), 0.0)
     return -terms.sum(axis=axis)
 
 
 def _sqdist(A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    d = (A * A).sum(1)[:, None] + (B * B).sum(1)[None, :] - 2.0 * A @ B.T
+    with np.errstate(over="ignore", invalid="ignore"):
+        d = (A * A).sum(1)[:, None] + (B * B).sum(1)[None, :] - 2.0 * A @ B.T
+    if not np.all(np.isfinite(d)):
+        raise ValueError("squared distances between the (scaled) features overflow; standardize the features "
+                         "(standardize=True) or rescale them")
     return np.maximum(d, 0.0)
 
 
-def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int):
+def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int, keep: bool = True):
     """Batched GPML Algorithm 3.1 for the binary problems in ``Y`` (shape (B, n), 0/1) sharing ``K``.
 
-    Returns the log marginal likelihoods (B,) and the temporaries pi (B, n), W_sr (B, n),
-    L (B, n, n) of the last Newton iteration of each problem, with scikit-learn's stopping rule
-    (stop when the log marginal likelihood increases by less than 1e-10).
+    Returns the log marginal likelihoods (B,), the temporaries pi (B, n), W_sr (B, n) and the
+    Cholesky factors L (B, n, n) of ``B = I + W^1/2 K W^1/2`` of the last Newton iteration of each
+    problem (L is None unless ``keep``), and the iterations run per problem (B,), with
+    scikit-learn's stopping rule (stop when the log marginal likelihood increases by less than
+    1e-10). Each Newton step solves with the Cholesky factor it computed (``cho_solve``).
     """
     B, n = Y.shape
     f = np.zeros((B, n))
     lml_prev = np.full(B, -np.inf)
     active = np.ones(B, dtype=bool)
+    n_iter = np.zeros(B, dtype=int)
     out_pi = np.empty((B, n))
     out_wsr = np.empty((B, n))
-    out_L = np.empty((B, n, n))
-    eye = np.eye(n)
+    out_L = np.empty((B, n, n)) if keep else None
     sign = 2.0 * Y - 1.0
+    diag = np.arange(n)
     for _ in range(max_iter):
         idx = np.flatnonzero(active)
         if idx.size == 0:
@@ -120,22 +149,47 @@ def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int):
         pi = expit(fa)
         W = pi * (1.0 - pi)
         wsr = np.sqrt(W)
-        Bm = eye[None] + wsr[:, :, None] * K[None] * wsr[:, None, :]
-        L = np.linalg.cholesky(Bm)
         b = W * fa + (ya - pi)
         rhs = wsr * (b @ K)
-        sol = np.linalg.solve(Bm, rhs[:, :, None])[:, :, 0]
+        sol = np.empty_like(rhs)
+        logdet = np.empty(idx.size)
+        for r, prob in enumerate(idx):
+            Bm = wsr[r][:, None] * K * wsr[r][None, :]
+            Bm[diag, diag] += 1.0
+            L = cholesky(Bm, lower=True, overwrite_a=True, check_finite=False)
+            sol[r] = cho_solve((L, True), rhs[r], check_finite=False)
+            logdet[r] = np.log(np.diagonal(L)).sum()
+            if keep:
+                out_L[prob] = L
         a = b - wsr * sol
         fnew = a @ K
-        lml = (-0.5 * (a * fnew).sum(1) - np.log1p(np.exp(-sign[idx] * fnew)).sum(1)
-               - np.log(np.diagonal(L, axis1=1, axis2=2)).sum(1))
-        out_pi[idx], out_wsr[idx], out_L[idx] = pi, wsr, L
+        lml = -0.5 * (a * fnew).sum(1) - np.log1p(np.exp(-sign[idx] * fnew)).sum(1) - logdet
+        out_pi[idx], out_wsr[idx] = pi, wsr
+        n_iter[idx] += 1
         conv = (lml - lml_prev[idx]) < 1e-10
         upd = idx[~conv]
         lml_prev[upd] = lml[~conv]
         f[idx] = fnew
         active[idx[conv]] = False
-    return lml_prev, out_pi, out_wsr, out_L
+    return lml_prev, out_pi, out_wsr, out_L, n_iter
+
+
+def _stratified_subsample(y_idx: np.ndarray, n_classes: int, size: int, rng) -> np.ndarray:
+    """Sorted indices of a class-stratified subsample of about ``size`` samples (at least two per
+    class where the class has them)."""
+    counts = np.bincount(y_idx, minlength=n_classes)
+    take = np.minimum(counts, np.maximum(2, np.floor(size * counts / counts.sum()).astype(int)))
+    parts = [rng.choice(np.flatnonzero(y_idx == c), size=int(take[c]), replace=False) for c in range(n_classes)]
+    return np.sort(np.concatenate(parts))
+
+
+def _robust_mean_std(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Column mean and standard deviation computed on columns scaled to max |x| = 1 (no overflow
+    when squaring values near 1e200)."""
+    mag = np.max(np.abs(X), axis=0)
+    mag = np.where(mag > 0, mag, 1.0)
+    Xn = X / mag
+    return Xn.mean(0) * mag, Xn.std(0) * mag
 
 
 class OneVsAllGPC(ClassifierMixin, BaseEstimator):
@@ -163,6 +217,11 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
         so the fallback ``amplitude = FALLBACK_AMPLITUDE``, ``length_scale`` =
         ``FALLBACK_LENGTH_FACTOR`` (0.5) × the RMS spread of the scaled features is used instead
         (``selected_`` is False).
+    selection_samples : int or None
+        Score the grid on a class-stratified subsample of this many samples when the training set
+        is larger (default :data:`DEFAULT_SELECTION_SAMPLES`); ``None`` always uses every sample.
+    random_state : None, int or Generator
+        Draws that subsample (only used when one is drawn).
 
     Attributes
     ----------
@@ -175,17 +234,26 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
         Summed log marginal likelihood of every grid point (None when fixed or fallback).
     selected_ : bool
         Whether the hyperparameters were selected on the grid in this fit.
+    selection_index_ : ndarray of int or None
+        The training rows the grid was scored on (None: all, or no selection).
+    n_iter_ : int
+        Newton iterations of the final fit (the largest over the one-vs-all problems).
+    n_features_in_ : int
 
     Notes
     -----
     Degenerate inputs: fewer than two classes raise ``ValueError`` (as scikit-learn); one sample
     per class is legal (the model then interpolates the few samples); constant features give an
-    input-independent model (every row of ``predict_proba`` equal); NaN / inf raise ``ValueError``.
-    With two classes, as in scikit-learn, a single binary problem is solved.
+    input-independent model (every row of ``predict_proba`` equal); NaN / inf, complex or sparse
+    ``X``, NaN or continuous labels raise ``ValueError`` (``TypeError`` for sparse); ``predict``
+    before ``fit`` raises :class:`sklearn.exceptions.NotFittedError`. Features near 1e200 are
+    standardised without overflow. With two classes, as in scikit-learn, a single binary problem is
+    solved.
     """
 
     def __init__(self, amplitude=None, length_scale=None, amplitude_grid=None, length_scale_grid=None,
-                 standardize=True, max_iter=100, min_per_class=3.0):
+                 standardize=True, max_iter=100, min_per_class=3.0, selection_samples=DEFAULT_SELECTION_SAMPLES,
+                 random_state=0):
         self.amplitude = amplitude
         self.length_scale = length_scale
         self.amplitude_grid = amplitude_grid
@@ -193,6 +261,8 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
         self.standardize = standardize
         self.max_iter = max_iter
         self.min_per_class = min_per_class
+        self.selection_samples = selection_samples
+        self.random_state = random_state
 
     # ------------------------------------------------------------------ fit
     def fit(self, X, y):
@@ -207,22 +277,24 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
         -------
         self
         """
-        X = check_features("X", X)
-        y = np.asarray(y)
-        if y.ndim != 1 or y.shape[0] != X.shape[0]:
-            raise ValueError(f"y must have shape ({X.shape[0]},); received {y.shape}")
+        X, y = validate_data(self, X, y, dtype=np.float64)
+        check_classification_targets(y)
         classes, y_idx = np.unique(y, return_inverse=True)
         if classes.size < 2:
-            raise ValueError(f"OneVsAllGPC needs at least two classes; y holds {classes.size} ({classes.tolist()})")
+            raise ValueError(f"OneVsAllGPC needs at least two classes; y holds {classes.size} class ({classes.tolist()})")
         if (self.amplitude is None) != (self.length_scale is None):
             raise ValueError("give both amplitude and length_scale, or neither (to select them on the grid)")
-        if not isinstance(self.max_iter, (int, np.integer)) or self.max_iter < 1:
+        if isinstance(self.max_iter, bool) or not isinstance(self.max_iter, (int, np.integer)) or self.max_iter < 1:
             raise ValueError(f"max_iter must be a positive integer; received {self.max_iter!r}")
+        ss = self.selection_samples
+        if ss is not None and (isinstance(ss, bool) or not isinstance(ss, (int, np.integer)) or ss < 2):
+            raise ValueError(f"selection_samples must be an integer >= 2 or None; received {ss!r}")
+        mpc = self.min_per_class
+        if isinstance(mpc, bool) or not isinstance(mpc, (int, float, np.integer, np.floating)) or not np.isfinite(mpc) or mpc < 0:
+            raise ValueError(f"min_per_class must be a non-negative number; received {mpc!r}")
         self.classes_ = classes
-        self.n_features_in_ = X.shape[1]
         if self.standardize:
-            self.mean_ = X.mean(0)
-            sd = X.std(0)
+            self.mean_, sd = _robust_mean_std(X)
             self.scale_ = np.where(sd > 0, sd, 1.0)
         else:
             self.mean_ = np.zeros(X.shape[1])
@@ -237,6 +309,7 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
             Y = (y_idx[None, :] == np.arange(classes.size)[:, None]).astype(float)
         self.Y_train_ = Y
         D = _sqdist(Xs, Xs)
+        self.selection_index_ = None
         if self.amplitude is not None:
             amp, ls = float(self.amplitude), float(self.length_scale)
             if not (np.isfinite(amp) and amp > 0 and np.isfinite(ls) and ls > 0):
@@ -253,41 +326,58 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
                    else spread * np.asarray(DEFAULT_LENGTH_SCALE_FACTORS))
             if amps.ndim != 1 or lss.ndim != 1 or amps.size == 0 or lss.size == 0 or np.any(amps <= 0) or np.any(lss <= 0):
                 raise ValueError("amplitude_grid and length_scale_grid must be non-empty 1-D sequences of positive values")
+            Dsel, Ysel = D, Y
+            if ss is not None and X.shape[0] > ss:
+                sub = _stratified_subsample(y_idx, classes.size, int(ss), check_rng(self.random_state))
+                Dsel, Ysel = D[np.ix_(sub, sub)], Y[:, sub]
+                self.selection_index_ = sub
             scores = np.empty((amps.size, lss.size))
             for j, ls in enumerate(lss):
-                E = np.exp(-D / (2.0 * ls * ls))
+                E = np.exp(-Dsel / (2.0 * ls * ls))
                 for i, amp in enumerate(amps):
-                    scores[i, j] = _laplace_modes(amp * E, Y, int(self.max_iter))[0].sum()
+                    scores[i, j] = _laplace_modes(amp * E, Ysel, int(self.max_iter), keep=False)[0].sum()
             i, j = np.unravel_index(np.argmax(scores), scores.shape)
             amp, ls = float(amps[i]), float(lss[j])
             self.grid_scores_ = scores
             self.selected_ = True
         self.amplitude_, self.length_scale_ = amp, ls
         K = amp * np.exp(-D / (2.0 * ls * ls))
-        lml, self.pi_, self.W_sr_, self.L_ = _laplace_modes(K, Y, int(self.max_iter))
+        lml, self.pi_, self.W_sr_, self.L_, iters = _laplace_modes(K, Y, int(self.max_iter))
+        self.n_iter_ = int(iters.max())
         # Predictive variance (GPML Alg. 3.2 lines 5-6) as k** - k*^T M k*, with
-        # M = W^1/2 B^-1 W^1/2 precomputed once per problem (B = L L^T).
+        # M = W^1/2 B^-1 W^1/2 precomputed once per problem (B = L L^T) for small training sets.
         n = Xs.shape[0]
-        eye = np.eye(n)
-        Binv = np.stack([cho_solve((L, True), eye, check_finite=False) for L in self.L_])
-        self.M_ = self.W_sr_[:, :, None] * Binv * self.W_sr_[:, None, :]
+        if n <= _PRECOMPUTE_MAX_N:
+            eye = np.eye(n)
+            Binv = np.stack([cho_solve((L, True), eye, check_finite=False) for L in self.L_])
+            self.M_ = self.W_sr_[:, :, None] * Binv * self.W_sr_[:, None, :]
+        else:
+            self.M_ = None
         self.log_marginal_likelihoods_ = lml
         self.log_marginal_likelihood_ = float(lml.sum())
         return self
 
     # ------------------------------------------------------------------ predict
-    def _check_fitted(self):
-        if not hasattr(self, "L_"):
-            raise AttributeError("this OneVsAllGPC is not fitted yet; call fit(X, y) first")
-
     def latent_mean_and_variance(self, X):
-        """Latent mean and variance of each one-vs-all problem, each of shape (n_problems, n_samples)."""
-        self._check_fitted()
-        X = check_features("X", X, n_features=self.n_features_in_)
+        """Latent mean and variance of each one-vs-all problem, each of shape (n_problems, n_samples).
+
+        Raises
+        ------
+        sklearn.exceptions.NotFittedError
+            Before :meth:`fit`.
+        """
+        check_is_fitted(self, "L_")
+        X = validate_data(self, X, dtype=np.float64, reset=False)
         Xs = (X - self.mean_) / self.scale_
         Ks = self.amplitude_ * np.exp(-_sqdist(self.X_train_, Xs) / (2.0 * self.length_scale_ ** 2))
         mean = (self.Y_train_ - self.pi_) @ Ks
-        var = self.amplitude_ - np.einsum("im,bim->bm", Ks, self.M_ @ Ks)
+        if self.M_ is not None:
+            var = self.amplitude_ - np.einsum("im,bim->bm", Ks, self.M_ @ Ks)
+        else:
+            var = np.empty_like(mean)
+            for b in range(self.L_.shape[0]):
+                v = solve_triangular(self.L_[b], self.W_sr_[b][:, None] * Ks, lower=True, check_finite=False)
+                var[b] = self.amplitude_ - np.einsum("ij,ij->j", v, v)
         return mean, np.maximum(var, 1e-15)
 
     def predict_proba(self, X):
@@ -309,5 +399,12 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
         return P / P.sum(1, keepdims=True)
 
     def predict(self, X):
-        """Most probable class for each row of ``X``, shape (n_samples,)."""
+        """Most probable class for each row of ``X``, shape (n_samples,).
+
+        Raises
+        ------
+        sklearn.exceptions.NotFittedError
+            Before :meth:`fit`.
+        """
+        check_is_fitted(self, "L_")
         return self.classes_[np.argmax(self.predict_proba(X), axis=1)]

@@ -5,7 +5,11 @@
 * the scikit-learn reference for the same refit (``GaussianProcessClassifier`` with the same
   fixed kernel), as a speed-up ratio of the vectorised model;
 * the 30-repetition paper-scale Fig. 7 study (4 conditions × 3 strategies × 60 steps, synthetic
-  9-object features); ``quick`` times 2 repetitions and extrapolates to 30.
+  9-object features); ``quick`` times 2 repetitions and extrapolates to 30;
+* ``OneVsAllGPC`` fit *with* hyperparameter selection on n = 1,000 samples of 20 classes and 78
+  features (the size of a real texture-descriptor set; issue 9's target: ≤ 10 s on 2 cores),
+  beside scikit-learn's ``GaussianProcessClassifier`` with its L-BFGS optimizer on the same data
+  (``quick``: n = 200). BLAS gets two threads here (the target's two cores).
 """
 
 from __future__ import annotations
@@ -19,7 +23,7 @@ from ..active.synthetic import make_property_blobs
 from ..experiments.active import learning_curves
 from . import BenchResult, timeit
 
-__all__ = ["benchmarks", "paper_study_seconds"]
+__all__ = ["benchmarks", "paper_study_seconds", "texture_like_data", "gpc_selection_seconds"]
 
 STUDY_REPETITIONS = 30
 STUDY_STEPS = 60
@@ -35,12 +39,58 @@ def paper_study_seconds(n_repetitions: int = STUDY_REPETITIONS, n_steps: int = S
     return time.perf_counter() - t0
 
 
+def texture_like_data(n: int = 1000, n_classes: int = 20, n_features: int = 78, rng=0):
+    """Synthetic stand-in for a real texture-descriptor set: ``n`` samples (balanced classes) whose
+    class means lie in an 8-D subspace of ``n_features`` dimensions, plus unit Gaussian noise.
+    Returns ``X`` (n, n_features), ``y`` (n,)."""
+    from ..runtime import check_rng
+
+    g = check_rng(rng)
+    means = 2.0 * g.normal(size=(n_classes, 8)) @ g.normal(size=(8, n_features)) / np.sqrt(8)
+    y = np.arange(n) % n_classes
+    return means[y] + g.normal(size=(n, n_features)), y
+
+
+def gpc_selection_seconds(n: int = 1000, *, sklearn: bool = False, rng=0) -> tuple[float, float]:
+    """(fit seconds, training accuracy) of a fit with hyperparameter selection on
+    :func:`texture_like_data` — ours (grid on a subsample, then the full fit) or scikit-learn's
+    ``GaussianProcessClassifier(1.0 * RBF(1.0))`` with its optimizer, on standardised features."""
+    from sklearn.gaussian_process import GaussianProcessClassifier
+    from sklearn.gaussian_process.kernels import RBF
+    from sklearn.gaussian_process.kernels import ConstantKernel as C
+    from sklearn.pipeline import make_pipeline
+    from sklearn.preprocessing import StandardScaler
+
+    from ..active.gp import OneVsAllGPC
+
+    X, y = texture_like_data(n, rng=rng)
+    model = (make_pipeline(StandardScaler(), GaussianProcessClassifier(C(1.0) * RBF(1.0), random_state=0))
+             if sklearn else OneVsAllGPC())
+    t0 = time.perf_counter()
+    model.fit(X, y)
+    seconds = time.perf_counter() - t0
+    return seconds, float(np.mean(model.predict(X) == y))
+
+
 def benchmarks(quick: bool) -> list[BenchResult]:
-    """Benchmarks with BLAS limited to one thread (as the tests and notebooks run)."""
+    """Benchmarks with BLAS limited to one thread (as the tests and notebooks run), except the GPC
+    selection fit, which gets the two threads of its 2-core target."""
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(1):
-        return _benchmarks(quick)
+        out = _benchmarks(quick)
+    n = 200 if quick else 1000
+    with threadpool_limits(2):
+        ours, acc = gpc_selection_seconds(n)
+        theirs, acc_sk = gpc_selection_seconds(n, sklearn=True)
+    label = f"n = {n}, 20 classes, 78 features"
+    out += [
+        BenchResult(f"OneVsAllGPC fit + hyperparameter selection, {label}", ours, "s", 10.0, False,
+                    f"issue 9 target ≤ 10 s on 2 cores{' (at n = 1,000)' if quick else ''}; train acc {acc:.2f}"),
+        BenchResult(f"  … vs sklearn GPC with its optimizer ({theirs:.1f} s): speed-up", theirs / ours, "×", 1.0, True,
+                    f"sklearn GaussianProcessClassifier, same data; train acc {acc_sk:.2f}"),
+    ]
+    return out
 
 
 def _benchmarks(quick: bool) -> list[BenchResult]:
