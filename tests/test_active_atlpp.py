@@ -159,6 +159,32 @@ def test_sklearn_contract():
     learner = ATLPP(epsilon=0.3, patience=4)
     assert clone(learner).get_params() == learner.get_params()
     assert not hasattr(learner, "models_")
-    with pytest.raises(AttributeError, match="not fitted"):
+    with pytest.raises(AttributeError, match="not fitted"):  # NotFittedError is an AttributeError
         learner.query()
     assert uniform_sampling.__name__ == "uniform_sampling"
+
+
+@pytest.mark.parametrize("method", ["predict", "predict_proba", "query", "should_stop"])
+def test_methods_before_fit_raise_not_fitted(method):
+    from sklearn.exceptions import NotFittedError
+
+    learner = ATLPP()
+    args = {"predict": ({"texture": np.zeros((1, 2))},), "predict_proba": ({"texture": np.zeros((1, 2))},)}.get(method, ())
+    with pytest.raises(NotFittedError, match="not fitted"):
+        getattr(learner, method)(*args)
+
+
+@pytest.mark.parametrize("tol", [float("nan"), float("inf"), -1e-3, "0.1", True])
+def test_tol_must_be_finite_non_negative(tol):
+    f = make_property_blobs(rng=0)
+    with pytest.raises(ValueError, match="tol"):
+        ATLPP(tol=tol).fit(*_init(f))
+
+
+@pytest.mark.parametrize("args,match", [((0, 5, 1), "n_objects"), ((3, 0, 1), "n_trials"), ((3, 5, 0), "n_test"),
+                                        ((3, 5, 5), "n_test"), ((-2, 5, 1), "n_objects"), ((3.0, 5, 1), "n_objects")])
+def test_split_trials_counts(args, match):
+    from tactile_lib.active.atlpp import split_trials
+
+    with pytest.raises(ValueError, match=match):
+        split_trials(*args, rng=0)

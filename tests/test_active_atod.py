@@ -112,3 +112,24 @@ def test_atod_bad_inputs():
         od.reset(prior=[1.0, 0.0])
     with pytest.raises(ValueError, match="lacks properties"):
         ATOD(models={}).fit(X, y)
+
+
+@pytest.mark.parametrize("call", ["reset", "query", "teach", "map_", "done"])
+def test_atod_before_fit_raises_not_fitted(call):
+    from sklearn.exceptions import NotFittedError
+
+    d = ATOD()
+    with pytest.raises(NotFittedError, match="not fitted"):
+        if call == "map_":
+            d.map_
+        elif call == "teach":
+            d.teach("texture", np.zeros(2))
+        else:
+            getattr(d, call)()
+
+
+@pytest.mark.parametrize("posterior", [[np.nan, 0.5, 0.5], [0.5, 0.5, 0.5], [-0.5, 1.0, 0.5], []])
+def test_expected_confusion_rejects_bad_posteriors(posterior):
+    S = np.ones((2, 3, 3)) / 3
+    with pytest.raises(ValueError, match="posterior"):
+        expected_confusion(np.asarray(posterior, float), S)

@@ -263,8 +263,10 @@ class ATLPP(BaseEstimator):
         self.uncertainty_history_.append(float(self.competence_.mean()))
 
     def _check_fitted(self):
+        from sklearn.exceptions import NotFittedError
+
         if not hasattr(self, "models_"):
-            raise AttributeError("this ATLPP is not fitted yet; call fit(X, y) first")
+            raise NotFittedError("this ATLPP is not fitted yet; call fit(X, y) first")
 
     # ------------------------------------------------------------------ fit / query / teach
     def fit(self, X, y):
@@ -287,6 +289,9 @@ class ATLPP(BaseEstimator):
             raise ValueError(f"X and y must have the same properties; received {sorted(X)} and {sorted(y)}")
         if not 0.0 <= float(self.epsilon) <= 1.0:
             raise ValueError(f"epsilon must lie in [0, 1]; received {self.epsilon}")
+        if isinstance(self.tol, bool) or not isinstance(self.tol, (int, float, np.integer, np.floating)) \
+                or not np.isfinite(self.tol) or self.tol < 0:
+            raise ValueError(f"tol must be a finite non-negative number (nats); received {self.tol!r}")
         for name in ("reselect_every", "patience"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
@@ -426,6 +431,7 @@ class ATLPP(BaseEstimator):
 
     def predict(self, X) -> np.ndarray:
         """MAP object of each test item, shape (n,)."""
+        self._check_fitted()
         return self.classes_[np.argmax(self.predict_proba(X), axis=1)]
 
     def score(self, X, y) -> float:
@@ -443,7 +449,10 @@ def split_trials(n_objects: int, n_trials: int, n_test: int, rng=None) -> tuple[
     train : ndarray (n_objects, n_trials - n_test) of int, test : ndarray (n_objects, n_test)
     """
     rng = check_rng(rng)
-    if not (isinstance(n_test, (int, np.integer)) and 1 <= n_test < n_trials):
+    for name, v in (("n_objects", n_objects), ("n_trials", n_trials)):
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
+            raise ValueError(f"{name} must be a positive integer; received {v!r}")
+    if isinstance(n_test, bool) or not (isinstance(n_test, (int, np.integer)) and 1 <= n_test < n_trials):
         raise ValueError(f"n_test must be an integer in [1, {n_trials - 1}] (n_trials={n_trials}); received {n_test!r}")
     perm = np.stack([rng.permutation(n_trials) for _ in range(n_objects)])
     return np.sort(perm[:, n_test:], 1), np.sort(perm[:, :n_test], 1)

@@ -91,6 +91,10 @@ def expected_confusion(posterior, similarity) -> np.ndarray:
     """
     p = np.asarray(posterior, float)
     S = np.asarray(similarity, float)
+    if p.ndim != 1 or p.size == 0 or not np.all(np.isfinite(p)) or np.any(p < 0) or not np.isclose(p.sum(), 1.0, atol=1e-6):
+        raise ValueError(f"posterior must be a finite probability vector summing to 1; received {p!r}")
+    if not np.all(np.isfinite(S)) or np.any(S < 0):
+        raise ValueError("similarity must be finite and non-negative")
     if S.ndim != 3 or S.shape[1:] != (p.size, p.size):
         raise ValueError(f"similarity must have shape (n_actions, {p.size}, {p.size}); received {S.shape}")
     den = S @ p                                   # (K, C): sum_j p_j s_ij
@@ -247,8 +251,15 @@ class ATOD(BaseEstimator):
         self.reset()
         return self
 
+    def _check_fitted(self):
+        from sklearn.exceptions import NotFittedError
+
+        if not hasattr(self, "models_") or not hasattr(self, "classes_"):
+            raise NotFittedError("this ATOD is not fitted yet; call fit(X, y) first")
+
     def reset(self, prior=None) -> "ATOD":
         """Start a new episode with a uniform (or the given) prior p(c)."""
+        self._check_fitted()
         n = self.classes_.size
         if prior is None:
             self.posterior_ = np.full(n, 1.0 / n)
@@ -263,8 +274,7 @@ class ATOD(BaseEstimator):
 
     def query(self, available=None) -> tuple[str, np.ndarray]:
         """Next action (property name) and the scores of all properties (NaN where unavailable)."""
-        if not hasattr(self, "posterior_"):
-            raise AttributeError("this ATOD is not fitted yet; call fit(X, y) first")
+        self._check_fitted()
         mask = np.ones(len(self.properties_), bool) if available is None else np.asarray(available, bool)
         if mask.shape != (len(self.properties_),):
             raise ValueError(f"available must have shape ({len(self.properties_)},); received {mask.shape}")
@@ -278,6 +288,7 @@ class ATOD(BaseEstimator):
 
     def teach(self, prop: str, z) -> "ATOD":
         """Update the posterior with observation ``z`` (d_prop,) of action ``prop``."""
+        self._check_fitted()
         if prop not in self.properties_:
             raise ValueError(f"prop must be one of {self.properties_}; received {prop!r}")
         z = check_features("z", np.atleast_2d(np.asarray(z, float)))
@@ -292,10 +303,12 @@ class ATOD(BaseEstimator):
     @property
     def map_(self):
         """The current MAP object."""
+        self._check_fitted()
         return self.classes_[int(np.argmax(self.posterior_))]
 
     def done(self) -> bool:
         """True when ``max_actions`` are spent or the MAP probability reached ``target_map``."""
+        self._check_fitted()
         if self.n_actions_ >= self.max_actions:
             return True
         return self.target_map is not None and self.posterior_.max() >= float(self.target_map)
