@@ -44,7 +44,9 @@ def test_known_value_of_linear_spring():
 def test_definition_end_minus_onset_mean_over_sensors():
     rng = np.random.default_rng(0)
     f = np.abs(rng.normal(0.5, 0.2, size=(100, N_SENSORS)))
-    t0 = contact_onset_index(f)
+    f[:5] = 0.01                                   # before light contact (a record above f_eps at
+    t0 = contact_onset_index(f)                    # its first sample is refused: see test_features_bad_input)
+    assert t0 == 5
     assert t0 == int(np.argmax(f.mean(axis=1) > LIGHT_CONTACT_FORCE))
     assert stiffness_feature(f) == pytest.approx(np.mean(f[-1] - f[t0]))
     assert stiffness_feature(f, onset_threshold=None) == pytest.approx(np.mean(f[-1] - f[0]))

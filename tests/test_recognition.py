@@ -145,3 +145,60 @@ def test_forest_predictor_matches_sklearn():
         fast.predict(X[:, :2])
     with pytest.raises(ValueError, match="fitted"):
         ForestPredictor(make_classifier("RF"))
+
+
+# ------------------------------------------------------------------ issue 10 item 10 / issue 9 item 6
+
+from tactile_lib.recognition import protocols as P  # noqa: E402
+
+BAD_CALLS = {
+    "negative label wraps": (lambda: P.confusion([-1, 0], [0, 0], 2), ValueError, r"\[0, 2\)"),
+    "label >= n_classes": (lambda: P.confusion([0, 2], [0, 0], 2), ValueError, r"\[0, 2\)"),
+    "float labels": (lambda: P.confusion([0.5, 1.0], [0, 1], 2), ValueError, "integer"),
+    "n_classes 0": (lambda: P.confusion([0], [0], 0), ValueError, "n_classes"),
+    "labels absent": (lambda: P.mean_per_object_accuracy([0, 1], [0, 1], labels=[99]), ValueError, "none of labels"),
+    "unequal lengths": (lambda: P.mean_per_object_accuracy([0, 1], [0]), ValueError, "equal"),
+    "n_splits 0": (lambda: P.split_accuracies(np.eye(6), [0, 1] * 3, "1-NN", n_splits=0), ValueError, "n_splits"),
+    "n_splits negative": (lambda: P.split_accuracies(np.eye(6), [0, 1] * 3, "1-NN", n_splits=-2), ValueError, "n_splits"),
+    "classifier None": (lambda: P.make_classifier(None), TypeError, "name must be one of"),
+    "classifier unknown": (lambda: P.make_classifier("7-NN"), ValueError, "name must be one of"),
+    "random_state negative": (lambda: P.make_classifier("RF", random_state=-1), ValueError, "random_state"),
+    "condition unknown": (lambda: P.condition_selection({}, "slow"), ValueError, "condition"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_CALLS))
+def test_recognition_bad_input(case):
+    call, exc, match = BAD_CALLS[case]
+    with pytest.raises(exc, match=match):
+        call()
+
+
+def test_accuracy_and_confusion_match_sklearn_and_the_paper_definition():
+    from sklearn.metrics import balanced_accuracy_score, confusion_matrix
+
+    g = np.random.default_rng(0)
+    yt, yp = g.integers(0, 5, 200), g.integers(0, 5, 200)
+    by_hand = np.mean([np.mean(yp[yt == c] == c) for c in np.unique(yt)])
+    assert P.mean_per_object_accuracy(yt, yp) == pytest.approx(by_hand, abs=1e-15)
+    assert P.mean_per_object_accuracy(yt, yp) == balanced_accuracy_score(yt, yp)
+    C = P.confusion(yt, yp, 6)
+    np.testing.assert_array_equal(C[:5, :5], confusion_matrix(yt, yp, normalize="true"))
+    assert not C[5].any()
+
+
+def test_leave_one_pose_out_with_string_labels():
+    g = np.random.default_rng(1)
+    X = np.concatenate([g.normal(i, 0.3, (12, 3)) for i in range(3)])
+    y = np.repeat(np.array(["cup", "ball", "pen"]), 12)
+    pose = np.tile(np.arange(3), 12)
+    res = P.leave_one_pose_out(X, y, pose, classifier="1-NN", rng=0)
+    assert len(res) == 4 and all(r.confusion.shape == (3, 3) for r in res)
+    assert all(r.accuracy == 1.0 for r in res)
+
+
+def test_condition_selection_maps_phases_to_the_window():
+    sel = {"f8(Raise)": "S", "f9(Shake & Place)": "SN", "f11": "any", "f1(w1)": "N", "f16": "S"}
+    assert P.condition_selection(sel, "short") == {"f8(window)": "S", "f9(window)": "SN", "f1(w1)": "N", "f16": "S"}
+    assert P.condition_selection(sel, "static") == {"f1(w1)": "N"}
+    assert P.condition_selection(sel, "dynamic") == sel

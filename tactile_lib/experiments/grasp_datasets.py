@@ -106,10 +106,15 @@ def generate_uskin_dataset(*, seed: int = 7, n_grasps: int = N_GRASPS, n_poses: 
 
 
 def export_simulated_hdf5(path, *, seed: int = 7, n_grasps: int = N_GRASPS, n_poses: int = N_POSES,
-                          objects: tuple | None = None, n_jobs: int = 2, progress: bool = True) -> Path:
+                          objects: tuple | None = None, n_jobs: int = 2, progress: bool = True,
+                          layout: str = "xyz", compression: str | None = None) -> Path:
     """Simulate the procedures (same seeds as :func:`generate_uskin_dataset`) and write their raw
-    readings in the authors' HDF5 layout (readings quantised to 1 mN, as in the committed dataset).
-    A full export (750 procedures) holds about 270 MB of readings."""
+    readings in one of the authors' HDF5 layouts (readings quantised to 1 mN, as in the committed
+    dataset; ``layout`` and ``compression`` as in :func:`tactile_lib.datasets.uskin.write_hdf5`).
+
+    A full export (750 procedures, about 2.8 million frames) holds about 1.2 GB of float64
+    readings uncompressed (:func:`tactile_lib.datasets.uskin.hdf5_size_bytes` of the dataset's
+    ``n_frames``); ``compression="gzip"`` saves roughly a quarter."""
     from ..sim.grasp_objects import OBJECT_NAMES
 
     objs = tuple(objects or OBJECT_NAMES)
@@ -118,7 +123,7 @@ def export_simulated_hdf5(path, *, seed: int = 7, n_grasps: int = N_GRASPS, n_po
                          objects=objs, n_poses=n_poses, n_grasps=n_grasps, keep="all")
     procs = [RecordedProcedure(objs[int(r.object)], int(r.pose), int(r.grasp), r.raw.astype(float) / 1000.0,
                                np.arange(r.raw.shape[0]) / 180.0) for r in df.itertuples()]
-    return write_hdf5(path, procs)
+    return write_hdf5(path, procs, layout=layout, compression=compression)
 
 
 def main() -> None:

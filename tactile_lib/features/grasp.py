@@ -50,7 +50,7 @@ import numpy as np
 
 __all__ = ["GraspFeatureConfig", "FeatureSpec", "CONDITIONS", "PHASE_NAMES", "grasp_feature_specs",
            "grasp_features", "feature_types", "columns_for", "check_readings", "taxel_adjacency",
-           "window_phases", "phase_intervals"]
+           "window_phases", "phase_intervals", "phase_edge_frames", "subtract_baseline"]
 
 CONDITIONS = ("dynamic", "short", "static")
 PHASE_NAMES = ("Pick & Lift", "Raise", "Shake & Place")
@@ -224,6 +224,18 @@ def check_readings(readings, rate=None, *, name: str = "readings") -> np.ndarray
     return x
 
 
+def subtract_baseline(readings) -> np.ndarray:
+    """Readings minus each taxel's first frame: ``x[t] - x[0]`` (shape (T, 18, 3)).
+
+    The kirby-uskin authors subtract the first frame from raw uSkin counts, whose taxels rest at
+    non-zero offsets; the simulator's readings are zero before contact, so for them it changes
+    little. Offered as ``baseline="first_frame"`` by
+    :func:`tactile_lib.recognition.procedures.procedure_features` (applied to the whole procedure).
+    """
+    x = check_readings(readings)
+    return x - x[:1]
+
+
 def phase_intervals(phase_edges=(3.0, 11.0)) -> tuple[tuple[str, float, float], ...]:
     """The procedure's phases as ``(name, start s, end s)`` (kirby-uskin §III-C), the last open-ended.
 
@@ -239,10 +251,48 @@ def phase_intervals(phase_edges=(3.0, 11.0)) -> tuple[tuple[str, float, float], 
     return tuple((n, float(a), float(b)) for n, a, b in zip(PHASE_NAMES, bounds[:-1], bounds[1:]))
 
 
+def phase_edge_frames(rate: float, phase_edges=(3.0, 11.0)) -> np.ndarray:
+    """The first frame of each phase after the first: ``round(edge * rate)`` (kirby-uskin §III-C).
+
+    Phases are assigned in frame indices, so a recording whose rate is recovered from timestamps
+    (180.00000000000065 Hz for 180 Hz data written to HDF5) gets the same phases as in memory.
+
+    Raises
+    ------
+    ValueError
+        For a non-positive or non-finite ``rate`` or bad ``phase_edges``.
+    """
+    if isinstance(rate, bool) or not isinstance(rate, (int, float, np.integer, np.floating)) \
+            or not np.isfinite(rate) or rate <= 0:
+        raise ValueError(f"rate must be a positive sample rate in Hz; received {rate!r}")
+    phase_intervals(phase_edges)                                   # validates the edges
+    return np.rint(np.asarray(phase_edges, dtype=float) * float(rate)).astype(np.int64)
+
+
 def window_phases(n_windows: int, window_frames: int, rate: float, phase_edges=(3.0, 11.0)) -> np.ndarray:
-    """Phase index (0, 1, 2) of consecutive windows by their start time ``k * window_frames / rate``."""
-    starts = np.arange(int(n_windows)) * window_frames / float(rate)
-    return np.searchsorted(np.asarray(phase_edges, dtype=float), starts, side="right")
+    """Phase index (0, 1, 2) of consecutive windows by their first frame ``k * window_frames``,
+    compared with the phases' first frames :func:`phase_edge_frames` (a window starting exactly
+    at an edge belongs to the later phase).
+
+    Parameters
+    ----------
+    n_windows : int >= 0
+    window_frames : int >= 1
+        Frames per window.
+    rate : float > 0
+        Sample rate, Hz.
+    phase_edges : (2,) increasing times, s
+
+    Returns
+    -------
+    ndarray of int of shape (n_windows,)
+    """
+    for name, v, lo in (("n_windows", n_windows, 0), ("window_frames", window_frames, 1)):
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < lo:
+            raise ValueError(f"{name} must be an integer >= {lo}; received {v!r}")
+    edges = phase_edge_frames(rate, phase_edges)
+    starts = np.arange(int(n_windows), dtype=np.int64) * int(window_frames)
+    return np.searchsorted(edges, starts, side="right")
 
 
 def _ratio(num: float, den: float) -> float:
@@ -315,6 +365,13 @@ def grasp_features(readings, rate: float = 180.0, *, condition: str = "dynamic",
         raise ValueError(
             f"readings has {T} frames, shorter than one {cfg.window} s window ({n_w} frames at {rate} Hz); "
             "use condition='static' or a longer recording")
+    with np.errstate(over="ignore", invalid="ignore"):
+        return _grasp_features_core(x, rate, condition, cfg)
+
+
+def _grasp_features_core(x: np.ndarray, rate: float, condition: str, cfg: GraspFeatureConfig) -> np.ndarray:
+    n_w = max(1, int(round(cfg.window * rate)))
+    T = x.shape[0]
     out: list[float] = []
     xt = np.ascontiguousarray(x.transpose(2, 1, 0))      # (3, 18, T): long contiguous rows per taxel
     flat = xt.reshape(3, -1)
@@ -335,7 +392,7 @@ def grasp_features(readings, rate: float = 180.0, *, condition: str = "dynamic",
     compressed = xt[2] > cfg.compress_threshold                                      # (18, T)
     out.append(float(compressed[:, t_max].sum()))                                    # f12
     if condition == "static":
-        return np.asarray(out, dtype=float)
+        return _finite_or_raise(out)
     n_win = T // n_w
     xw = xt[:, :, : n_win * n_w].reshape(3, 18, n_win, n_w)
     w4 = np.einsum("cpwn,cpwn->cpw", xw, xw) / n_w                                   # (3, 18, n_win)
@@ -377,4 +434,13 @@ def grasp_features(readings, rate: float = 180.0, *, condition: str = "dynamic",
     # f10 inside each half: changes between frames (t-1, t) with both frames in the half
     d10 = [float(c[h: 2 * h - 1].sum() - c[: h - 1].sum()) for c in (chS, chN, chSN)]
     out += [dS, d10[0], movS, dN, d10[1], movN, dS, dN, d10[2], movS, movN]          # f16
-    return np.asarray(out, dtype=float)
+    return _finite_or_raise(out)
+
+
+def _finite_or_raise(out: list) -> np.ndarray:
+    with np.errstate(over="ignore", invalid="ignore"):
+        a = np.asarray(out, dtype=float)
+    if not np.all(np.isfinite(a)):
+        raise ValueError("readings are too large for float64: squared forces overflow (features f3/f8/f9); "
+                         "rescale the readings (e.g. counts to N) first")
+    return a

@@ -163,9 +163,30 @@ def _centred(s: np.ndarray, axis: int) -> np.ndarray:
     return s - s.mean(axis=axis, keepdims=True)
 
 
+#: Signals whose magnitude exceeds this are normalised (divided by max |s|) before the
+#: scale-invariant descriptors (mobility, complexity, correlations) square them.
+_HUGE = 1e100
+
+
 def _var(s: np.ndarray, axis: int) -> np.ndarray:
     d = _centred(s, axis)
-    return np.mean(d * d, axis=axis)
+    with np.errstate(over="ignore", invalid="ignore"):
+        v = np.mean(d * d, axis=axis)
+    if not np.all(np.isfinite(v)):
+        big = float(np.max(np.abs(s)))
+        raise ValueError(f"the signal's variance overflows float64 (values up to {big:.3g}); rescale the "
+                         "signal (e.g. express it in other units) first")
+    return v
+
+
+def _unit_scale(s: np.ndarray, axis: int, scale: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(s / max|s|, normalised scale)`` per signal when some signal exceeds :data:`_HUGE` (so
+    squaring cannot overflow); ``(s, scale)`` unchanged otherwise (bit-identical results)."""
+    scale = np.asarray(scale, dtype=float)
+    if not np.any(scale > _HUGE):
+        return s, scale
+    k = np.where(scale > 0, scale, 1.0)
+    return s / np.expand_dims(k, axis), scale / k
 
 
 def _scale(s: np.ndarray, axis: int) -> np.ndarray:
@@ -194,9 +215,11 @@ def _check_rate(sample_rate) -> float:
 def _mobility_core(s: np.ndarray, axis: int, scale: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per-sample mobility of ``s`` and the first difference, judging flatness against ``scale``."""
     ds = np.diff(s, axis=axis)
-    var_s = _var(s, axis)
-    var_d = _var(ds, axis)
-    flat = _is_flat(var_s, scale) | _is_flat(var_d, scale)
+    sn, scale_n = _unit_scale(s, axis, scale)
+    dsn = ds if sn is s else np.diff(sn, axis=axis)
+    var_s = _var(sn, axis)
+    var_d = _var(dsn, axis)
+    flat = _is_flat(var_s, scale_n) | _is_flat(var_d, scale_n)
     safe = np.where(flat, 1.0, var_s)
     m = np.where(flat, 0.0, np.sqrt(np.where(flat, 0.0, var_d) / safe))
     return m, ds
@@ -224,6 +247,12 @@ def activity(s, axis: int = -1) -> np.ndarray | float:
     -------
     ndarray of shape ``s.shape`` without ``axis`` (a float for 1-D input)
         Activity in ``u²``; ``>= 0``. A constant signal gives 0 (up to rounding).
+
+    Raises
+    ------
+    ValueError
+        When the variance overflows float64 (signals of magnitude ~1e154 and more): it is not
+        representable, so it is refused instead of returned as inf.
     """
     arr, ax = as_signal_array(s, "s", axis=axis, min_samples=MIN_SAMPLES["activity"])
     return _out(np.maximum(_var(arr, ax), 0.0))
@@ -313,6 +342,8 @@ def hjorth_parameters(s, axis: int = -1, *, sample_rate: float | None = None
 
 
 def _pearson(s: np.ndarray, v: np.ndarray, axis: int, scale_s, scale_v) -> np.ndarray:
+    s, scale_s = _unit_scale(s, axis, scale_s)
+    v, scale_v = _unit_scale(v, axis, scale_v)
     ds = _centred(s, axis)
     dv = _centred(v, axis)
     var_s = np.mean(ds * ds, axis=axis)
@@ -381,7 +412,9 @@ def rank_correlation(s, v, axis: int = -1) -> np.ndarray | float:
     b_s, b_v, ax = _pair(s, v, axis, "rank_correlation")
     # Constancy is judged on the raw signals (ranks of a constant signal are all equal anyway, but
     # rounding-level wiggles of a "constant" signal would otherwise produce spurious ranks).
-    flat = (_is_flat(_var(b_s, ax), _scale(b_s, ax)) | _is_flat(_var(b_v, ax), _scale(b_v, ax)))
+    sn, scale_s = _unit_scale(b_s, ax, _scale(b_s, ax))
+    vn, scale_v = _unit_scale(b_v, ax, _scale(b_v, ax))
+    flat = _is_flat(_var(sn, ax), scale_s) | _is_flat(_var(vn, ax), scale_v)
     r_s = rankdata(b_s, axis=ax)
     r_v = rankdata(b_v, axis=ax)
     r = _pearson(r_s, r_v, ax, _scale(r_s, ax), _scale(r_v, ax))

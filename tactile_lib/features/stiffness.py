@@ -78,10 +78,22 @@ def _check_n_average(n_average, n_steps: int) -> int:
 
 
 def _onsets(flat: np.ndarray, threshold: float | None) -> np.ndarray:
-    """flat: (n_trials, n_steps, n_sensors) -> onset index per trial (0 if never exceeded)."""
+    """flat: (n_trials, n_steps, n_sensors) -> onset index per trial (0 if never exceeded).
+
+    Raises ValueError when a record is already above the threshold at its first sample: the
+    light-contact search cannot have happened inside it — typically data in sensor counts (a
+    resting offset of hundreds) against the threshold in newtons."""
     if threshold is None:
         return np.zeros(flat.shape[0], dtype=np.intp)
     above = flat.mean(axis=-1) > threshold                 # (n_trials, n_steps)
+    first = np.flatnonzero(above[:, 0])
+    if first.size:
+        f0 = float(flat[first[0], 0].mean())
+        raise ValueError(
+            f"onset_threshold={threshold:g} N is already exceeded at the first sample of {first.size} record(s) "
+            f"(first: trial {int(first[0])}, mean force {f0:.4g}): the threshold is in newtons — for data in "
+            "sensor counts give the threshold in counts (above the resting offset), or onset_threshold=None "
+            "for records that start at contact")
     return np.where(above.any(axis=1), np.argmax(above, axis=1), 0).astype(np.intp)
 
 
@@ -145,8 +157,9 @@ def stiffness_feature(forces, *, onset_threshold: float | None = LIGHT_CONTACT_F
     TypeError
         For a non-numeric ``forces``, a non-integer ``n_average`` or a non-numeric threshold.
     ValueError
-        For a wrong number of dimensions, no samples or sensors, NaN/inf, or ``n_average``
-        outside ``[1, n_steps]``.
+        For a wrong number of dimensions, no samples or sensors, NaN/inf, ``n_average``
+        outside ``[1, n_steps]``, or a record already above ``onset_threshold`` at its first sample
+        (data in sensor counts against a threshold in newtons; the message says so).
     """
     thr = _check_threshold(onset_threshold)
     flat = _flatten_sensors(forces, "forces", batched=False)

@@ -84,6 +84,8 @@ def _mean_over_sensors(temps, batched: bool) -> np.ndarray:
     shape_txt = ("(n_trials, n_steps, n_cells) or (n_trials, n_steps, n_cells, n_T)" if batched
                  else "(n_steps, n_cells) or (n_steps, n_cells, n_T)")
     arr, _ = as_signal_array(temps, "temps", axis=lead, min_samples=1, ndim=(2 + lead, 3 + lead))
+    if batched and arr.shape[0] < 1:
+        raise ValueError(f"temps must hold at least one trial: shape {shape_txt}; received shape {arr.shape}")
     if any(d < 1 for d in arr.shape[lead + 1:]):
         raise ValueError(f"temps must have shape {shape_txt} with at least one sensor; received "
                          f"shape {arr.shape}")

@@ -10,21 +10,38 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..features.grasp import GraspFeatureConfig, grasp_feature_specs, grasp_features
+from ..features.grasp import GraspFeatureConfig, grasp_feature_specs, grasp_features, subtract_baseline
 from ..runtime import check_rng
 
-__all__ = ["SHORT_WINDOW_S", "procedure_features", "features_table"]
+__all__ = ["SHORT_WINDOW_S", "BASELINES", "procedure_features", "features_table"]
+
+#: Baseline options of the feature pipeline: ``"none"`` (the simulator's readings are zero before
+#: contact) or ``"first_frame"`` (subtract each taxel's first frame, as the kirby-uskin authors do
+#: with raw uSkin counts, whose taxels rest at non-zero offsets).
+BASELINES = ("none", "first_frame")
 
 #: Length of the short-dynamic window, s (kirby-uskin §IV-A).
 SHORT_WINDOW_S = 2.0
 
 
-def procedure_features(readings, rate: float = 180.0, *, rng=None, config: GraspFeatureConfig | None = None) -> dict:
+def procedure_features(readings, rate: float = 180.0, *, rng=None, config: GraspFeatureConfig | None = None,
+                       baseline: str = "none", short_start: int | None = None,
+                       static_frame: int | None = None) -> dict:
     """Features of one procedure in the three conditions (kirby-uskin §IV-A).
 
     ``short`` uses a random 2 s window (the whole procedure if it is shorter), ``static`` a random
-    frame, both drawn from ``rng``. A procedure shorter than one feature window (0.5 s) is not
-    valid: its features are zeros and ``valid`` is False.
+    frame, both drawn from ``rng`` (or given: ``short_start``, ``static_frame``, e.g. the committed
+    dataset's, to recompute its features). A procedure shorter than one feature window (0.5 s) is
+    not valid: its features are zeros and ``valid`` is False.
+
+    Parameters
+    ----------
+    readings : array of shape (T, 18, 3)
+    rate : float
+        Sample rate, Hz.
+    baseline : {"none", "first_frame"}
+        ``"first_frame"`` subtracts each taxel's first frame of the whole procedure before the
+        windows are cut (:data:`BASELINES`).
 
     Returns
     -------
@@ -32,6 +49,11 @@ def procedure_features(readings, rate: float = 180.0, *, rng=None, config: Grasp
     ``short_start``, ``static_frame`` (int frame indices).
     """
     cfg = config or GraspFeatureConfig()
+    if baseline not in BASELINES:
+        raise ValueError(f"baseline must be one of {BASELINES}; received {baseline!r}")
+    if isinstance(rate, bool) or not isinstance(rate, (int, float, np.integer, np.floating)) or not np.isfinite(rate) \
+            or rate <= 0:
+        raise ValueError(f"rate must be a positive sample rate in Hz; received {rate!r}")
     g = check_rng(rng)
     x = np.asarray(readings, dtype=float)
     if x.ndim != 3 or x.shape[1:] != (18, 3):
@@ -40,6 +62,13 @@ def procedure_features(readings, rate: float = 180.0, *, rng=None, config: Grasp
     n_short = int(round(SHORT_WINDOW_S * rate))
     start = int(g.integers(0, max(1, T - n_short + 1)))
     frame = int(g.integers(0, max(1, T)))
+    for name, v, hi in (("short_start", short_start, max(1, T - n_short + 1)), ("static_frame", static_frame, max(1, T))):
+        if v is not None and (isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 0 <= v < hi):
+            raise ValueError(f"{name} must be an integer in [0, {hi}); received {v!r}")
+    start = start if short_start is None else int(short_start)
+    frame = frame if static_frame is None else int(static_frame)
+    if baseline == "first_frame" and T:
+        x = subtract_baseline(x)
     dims = {c: len(grasp_feature_specs(c)) for c in ("dynamic", "short", "static")}
     if T < max(1, int(round(cfg.window * rate))):
         return {"dynamic": np.zeros(dims["dynamic"]), "short": np.zeros(dims["short"]),
@@ -53,16 +82,31 @@ def procedure_features(readings, rate: float = 180.0, *, rng=None, config: Grasp
 
 
 def features_table(procedures, *, rng=None, config: GraspFeatureConfig | None = None,
-                   object_names: list[str] | None = None) -> dict[str, np.ndarray]:
+                   object_names: list[str] | None = None, baseline: str = "none",
+                   short_starts=None, static_frames=None) -> dict[str, np.ndarray]:
     """Features of a list of :class:`RecordedProcedure` (e.g. from :func:`read_hdf5`) as arrays in
     the committed dataset's layout (``object``, ``pose``, ``grasp``, ``n_frames``, ``valid``,
-    ``X_dynamic``, ``X_short``, ``X_static``, ``object_names``, ``short_start``, ``static_frame``)."""
+    ``X_dynamic``, ``X_short``, ``X_static``, ``object_names``, ``short_start``, ``static_frame``).
+
+    ``baseline`` as in :func:`procedure_features`; ``short_starts`` / ``static_frames`` (one per
+    procedure) fix the short window and the static frame instead of drawing them from ``rng``."""
     procs = list(procedures)
     if not procs:
         raise ValueError("procedures must hold at least one procedure; received none")
     g = check_rng(rng)
     names = list(object_names) if object_names is not None else sorted({p.object_name for p in procs})
-    rows = [procedure_features(p.readings, p.rate, rng=g, config=config) for p in procs]
+    missing = sorted({p.object_name for p in procs} - set(names))
+    if missing:
+        raise ValueError(f"object_names lacks {missing}")
+    fixed = {}
+    for key, v in (("short_start", short_starts), ("static_frame", static_frames)):
+        if v is not None:
+            v = np.asarray(v)
+            if v.shape != (len(procs),):
+                raise ValueError(f"{key}s must have shape ({len(procs)},); received {v.shape}")
+            fixed[key] = v
+    rows = [procedure_features(p.readings, p.rate, rng=g, config=config, baseline=baseline,
+                               **{k: int(v[i]) for k, v in fixed.items()}) for i, p in enumerate(procs)]
     return {
         "object_names": np.asarray(names),
         "object": np.asarray([names.index(p.object_name) for p in procs], dtype=np.int64),

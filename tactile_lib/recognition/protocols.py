@@ -26,13 +26,21 @@ from ..runtime import check_rng
 
 __all__ = ["CLASSIFIER_NAMES", "make_classifier", "mean_per_object_accuracy", "split_accuracies",
            "compare_classifiers", "feature_type_accuracies", "select_feature_variants", "selected_columns",
-           "PoseResult", "leave_one_pose_out", "confusion", "ForestPredictor"]
+           "PoseResult", "leave_one_pose_out", "confusion", "ForestPredictor", "condition_selection"]
 
 CLASSIFIER_NAMES: tuple[str, ...] = ("1-NN", "3-NN", "5-NN", "RF", "GNB", "LinearSVC")
 
 
 def make_classifier(name: str, random_state: int | None = None):
-    """A fresh ``StandardScaler -> classifier`` pipeline for one of :data:`CLASSIFIER_NAMES`."""
+    """A fresh ``StandardScaler -> classifier`` pipeline for one of :data:`CLASSIFIER_NAMES`.
+
+    Raises
+    ------
+    TypeError
+        For a ``name`` that is not a string or a ``random_state`` that is not None or an int.
+    ValueError
+        For an unknown name (the valid ones are listed) or a negative ``random_state``.
+    """
     from sklearn.ensemble import RandomForestClassifier
     from sklearn.naive_bayes import GaussianNB
     from sklearn.neighbors import KNeighborsClassifier
@@ -40,6 +48,11 @@ def make_classifier(name: str, random_state: int | None = None):
     from sklearn.preprocessing import StandardScaler
     from sklearn.svm import LinearSVC
 
+    if not isinstance(name, str):
+        raise TypeError(f"name must be one of {CLASSIFIER_NAMES}; received {type(name).__name__} {name!r}")
+    if random_state is not None and (isinstance(random_state, bool) or not isinstance(random_state, (int, np.integer))
+                                     or random_state < 0):
+        raise ValueError(f"random_state must be None or a non-negative integer; received {random_state!r}")
     if name.endswith("-NN") and name[:-3] in ("1", "3", "5"):
         clf = KNeighborsClassifier(n_neighbors=int(name[:-3]))
     elif name == "RF":
@@ -65,25 +78,86 @@ def _check_xy(X, y, name_x: str = "X") -> tuple[np.ndarray, np.ndarray]:
     return X, y
 
 
-def mean_per_object_accuracy(y_true, y_pred, labels=None) -> float:
-    """kirby-uskin §IV-A accuracy: mean over objects of the fraction of that object's samples that
-    were classified correctly (objects absent from ``y_true`` are skipped). In [0, 1]."""
+def _check_labels(y_true, y_pred):
     y_true = np.asarray(y_true)
     y_pred = np.asarray(y_pred)
     if y_true.shape != y_pred.shape or y_true.ndim != 1 or y_true.size == 0:
         raise ValueError(f"y_true and y_pred must be equal non-empty 1-D arrays; received {y_true.shape}, {y_pred.shape}")
-    labs = np.unique(y_true) if labels is None else np.asarray(labels)
-    accs = [np.mean(y_pred[y_true == c] == c) for c in labs if np.any(y_true == c)]
-    return float(np.mean(accs))
+    return y_true, y_pred
+
+
+def mean_per_object_accuracy(y_true, y_pred, labels=None) -> float:
+    """kirby-uskin §IV-A accuracy: mean over objects of the fraction of that object's samples that
+    were classified correctly — scikit-learn's ``balanced_accuracy_score``. In [0, 1].
+
+    Parameters
+    ----------
+    y_true, y_pred : array of shape (n,)
+    labels : sequence, optional
+        Only these objects (those absent from ``y_true`` are skipped).
+
+    Raises
+    ------
+    ValueError
+        For unequal or empty inputs, or ``labels`` of which none occurs in ``y_true``.
+    """
+    import warnings
+
+    from sklearn.metrics import balanced_accuracy_score
+
+    y_true, y_pred = _check_labels(y_true, y_pred)
+    if labels is not None:
+        labs = np.asarray(labels)
+        keep = np.isin(y_true, labs)
+        if not keep.any():
+            raise ValueError(f"none of labels {labs.tolist()[:10]} occurs in y_true")
+        y_true, y_pred = y_true[keep], y_pred[keep]
+    with warnings.catch_warnings():           # predicted classes absent from y_true are not objects here
+        warnings.filterwarnings("ignore", message="y_pred contains classes not in y_true")
+        return float(balanced_accuracy_score(y_true, y_pred))
 
 
 def confusion(y_true, y_pred, n_classes: int) -> np.ndarray:
-    """Row-normalised confusion matrix (rows: true object, columns: predicted), shape (n, n);
-    a row of an object with no samples is all zeros."""
-    m = np.zeros((n_classes, n_classes))
-    np.add.at(m, (np.asarray(y_true, dtype=int), np.asarray(y_pred, dtype=int)), 1.0)
-    s = m.sum(axis=1, keepdims=True)
-    return np.divide(m, s, out=np.zeros_like(m), where=s > 0)
+    """Row-normalised confusion matrix (rows: true object, columns: predicted), shape (n, n) —
+    scikit-learn's ``confusion_matrix(normalize="true")`` over the labels ``0 ... n_classes - 1``;
+    a row of an object with no samples is all zeros.
+
+    Raises
+    ------
+    ValueError
+        For labels that are not integers in ``[0, n_classes)`` (never wrapped or dropped).
+    """
+    from sklearn.metrics import confusion_matrix
+
+    if isinstance(n_classes, bool) or not isinstance(n_classes, (int, np.integer)) or n_classes < 1:
+        raise ValueError(f"n_classes must be a positive integer; received {n_classes!r}")
+    y_true, y_pred = _check_labels(y_true, y_pred)
+    for name, v in (("y_true", y_true), ("y_pred", y_pred)):
+        if not np.issubdtype(v.dtype, np.integer) or v.min() < 0 or v.max() >= n_classes:
+            raise ValueError(f"{name} must hold integer labels in [0, {n_classes}); received values "
+                             f"{np.unique(v)[:10].tolist()} ({v.dtype})")
+    return confusion_matrix(y_true, y_pred, labels=np.arange(n_classes), normalize="true").astype(float)
+
+
+def condition_selection(selection: dict[str, str], condition: str) -> dict[str, str]:
+    """Map a ``{type: variant}`` selection made on the dynamic features to another condition's
+    columns: the short window has one phase (``f8(Pick & Lift)`` ... become ``f8(window)``) and no
+    f11; static keeps the types it has (see :func:`tactile_lib.features.grasp.grasp_feature_specs`)."""
+    from ..features.grasp import CONDITIONS, PHASE_NAMES, grasp_feature_specs
+
+    if condition not in CONDITIONS:
+        raise ValueError(f"condition must be one of {CONDITIONS}; received {condition!r}")
+    if condition == "dynamic":
+        return dict(selection)
+    have = set(feature_types(grasp_feature_specs(condition)))
+    out: dict[str, str] = {}
+    for t, v in selection.items():
+        if condition == "short":
+            for ph in PHASE_NAMES:
+                t = t.replace(f"({ph})", "(window)")
+        if t in have:
+            out[t] = v
+    return out
 
 
 def _splits(y, n_splits: int, test_size: float, seed: int):
@@ -95,8 +169,11 @@ def _splits(y, n_splits: int, test_size: float, seed: int):
 def split_accuracies(X, y, classifier: str, *, n_splits: int = 10, test_size: float = 0.3, rng=None) -> np.ndarray:
     """Accuracy (§IV-A) of ``classifier`` over ``n_splits`` stratified ``70:30`` splits, shape (n_splits,)."""
     X, y = _check_xy(X, y)
+    if isinstance(n_splits, bool) or not isinstance(n_splits, (int, np.integer)) or n_splits < 1:
+        raise ValueError(f"n_splits must be a positive integer; received {n_splits!r}")
     if not 0 < test_size < 1:
         raise ValueError(f"test_size must be in (0, 1); received {test_size}")
+    make_classifier(classifier)                       # validates the name before any split
     g = check_rng(rng)
     seed = int(g.integers(2**31 - 1))
     out = []
@@ -220,7 +297,8 @@ def leave_one_pose_out(X, y, pose, *, classifier: str = "RF", include_all: bool 
     ----------
     X : ndarray of shape (n, d)
     y : ndarray of shape (n,)
-        Integer object labels 0 ... n_objects - 1.
+        Object labels: integers 0 ... n_objects - 1 (confusion rows in that order), or any other
+        labels (strings: confusion rows in sorted order).
     pose : ndarray of shape (n,)
         Pose of each sample.
     include_all : bool
@@ -238,9 +316,19 @@ def leave_one_pose_out(X, y, pose, *, classifier: str = "RF", include_all: bool 
     poses = np.unique(pose)
     if poses.size < 2:
         raise ValueError(f"leave-one-pose-out needs at least two poses; received {poses.tolist()}")
-    n_obj = int(np.max(y)) + 1
+    if np.issubdtype(y.dtype, np.integer) and y.min() >= 0:
+        labels = np.arange(int(np.max(y)) + 1)
+    else:
+        labels = np.unique(y)
+    make_classifier(classifier)
     g = check_rng(rng)
     out = []
+
+    def conf(t, p):
+        from sklearn.metrics import confusion_matrix
+
+        return confusion_matrix(t, p, labels=labels, normalize="true").astype(float)
+
     for p in poses:
         te = np.flatnonzero(pose == p)
         tr = np.flatnonzero(pose != p)
@@ -248,13 +336,13 @@ def leave_one_pose_out(X, y, pose, *, classifier: str = "RF", include_all: bool 
         seed = int(g.integers(2**31 - 1))
         model = make_classifier(classifier, random_state=seed).fit(X[tr], y[tr])
         pred = model.predict(X[te])
-        out.append(PoseResult(int(p), mean_per_object_accuracy(y[te], pred), confusion(y[te], pred, n_obj), tr, te))
+        out.append(PoseResult(int(p), mean_per_object_accuracy(y[te], pred), conf(y[te], pred), tr, te))
     if include_all:
         seed = int(g.integers(2**31 - 1))
         tr, te = next(iter(_splits(y, 1, 0.3, seed)))
         model = make_classifier(classifier, random_state=seed).fit(X[tr], y[tr])
         pred = model.predict(X[te])
-        out.append(PoseResult(-1, mean_per_object_accuracy(y[te], pred), confusion(y[te], pred, n_obj), tr, te))
+        out.append(PoseResult(-1, mean_per_object_accuracy(y[te], pred), conf(y[te], pred), tr, te))
     return out
 
 
