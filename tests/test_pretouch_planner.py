@@ -103,3 +103,10 @@ def test_explore_bad_inputs():
         explore(lambda xy: np.full(len(xy), 2.0), "active", SMALL, max_moves=2)
     with pytest.raises(ValueError, match="7 readings"):
         explore(lambda xy: np.zeros(3), "active", SMALL, max_moves=2)
+
+
+@pytest.mark.parametrize("start", [(0.9, 0.9), (0.5, 1), ("a", "b"), (0, 0, 0), (float("nan"), 0)])
+def test_explore_rejects_non_integer_start(start):
+    ws = SyntheticWorkspace([], SMALL, rng=0)
+    with pytest.raises(ValueError, match="start"):
+        explore(ws, "uniform", SMALL, max_moves=1, start=start)

@@ -270,7 +270,12 @@ def explore(read_sensors, strategy: str = "active", config: PretouchConfig | Non
     grid = OccupancyGrid(config)
     planner = make_planner(strategy, config, rng)
     snaps = set(int(s) for s in snapshot_moves)
-    cur = np.asarray(start, dtype=int)
+    start_arr = np.asarray(start)
+    if start_arr.shape != (2,) or not (np.issubdtype(start_arr.dtype, np.integer)
+                                       or (np.issubdtype(start_arr.dtype, np.floating)
+                                           and np.all(np.isfinite(start_arr)) and np.all(start_arr == np.round(start_arr)))):
+        raise ValueError(f"start must be a pair of integer column indices; received {start!r}")
+    cur = start_arr.astype(int)
     neighbours(cur, config.grid_shape[:2])  # validates start
     cols, ents, reads, out = [cur.copy()], [], [], {}
     stopped = "max_moves"
