@@ -301,7 +301,8 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
             self.scale_ = np.ones(X.shape[1])
         Xs = (X - self.mean_) / self.scale_
         self.X_train_ = Xs
-        spread = float(np.sqrt(Xs.var(0).sum()))
+        with np.errstate(over="ignore", invalid="ignore"):
+            spread = float(np.sqrt(Xs.var(0).sum()))
         spread = spread if spread > 0 else 1.0
         if classes.size == 2:
             Y = (y_idx == 1).astype(float)[None, :]

@@ -114,6 +114,7 @@ def mean_per_object_accuracy(y_true, y_pred, labels=None) -> float:
         y_true, y_pred = y_true[keep], y_pred[keep]
     with warnings.catch_warnings():           # predicted classes absent from y_true are not objects here
         warnings.filterwarnings("ignore", message="y_pred contains classes not in y_true")
+        warnings.filterwarnings("ignore", message="A single label was found")
         return float(balanced_accuracy_score(y_true, y_pred))
 
 
