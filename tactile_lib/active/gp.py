@@ -187,6 +187,8 @@ def _robust_mean_std(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Column mean and standard deviation computed on columns scaled to max |x| = 1 (no overflow
     when squaring values near 1e200)."""
     mag = np.max(np.abs(X), axis=0)
+    if not np.any(mag > 1e100):                   # the usual case: exactly numpy's mean and std
+        return X.mean(0), X.std(0)
     mag = np.where(mag > 0, mag, 1.0)
     Xn = X / mag
     return Xn.mean(0) * mag, Xn.std(0) * mag
