@@ -24,7 +24,8 @@ Newton step solves with the Cholesky factor it has already computed (``cho_solve
 scikit-learn does), never with a second factorisation. On large training sets the grid is scored
 on a class-stratified subsample of ``selection_samples`` (default 300) samples — the final model
 is fitted on all of them — so a fit with selection costs about one full Laplace fit plus a
-fixed amount (``bench/ch03_active.py`` measures n = 1,000, 20 classes, 78 features beside
+fixed amount; there the Newton iterations of consecutive amplitudes are warm-started from the
+previous mode (``bench/ch03_active.py`` measures n = 1,000, 20 classes, 78 features beside
 scikit-learn). At the sizes of chapters 03–04 (n ≤ 300) every sample is used, as before.
 
 The estimator passes scikit-learn's ``check_estimator`` (``tests/test_active_gp.py``).
@@ -122,7 +123,7 @@ def _sqdist(A: np.ndarray, B: np.ndarray) -> np.ndarray:
     return np.maximum(d, 0.0)
 
 
-def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int, keep: bool = True):
+def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int, keep: bool = True, f0: np.ndarray | None = None):
     """Batched GPML Algorithm 3.1 for the binary problems in ``Y`` (shape (B, n), 0/1) sharing ``K``.
 
     Returns the log marginal likelihoods (B,), the temporaries pi (B, n), W_sr (B, n) and the
@@ -130,9 +131,11 @@ def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int, keep: bool = Tru
     problem (L is None unless ``keep``), and the iterations run per problem (B,), with
     scikit-learn's stopping rule (stop when the log marginal likelihood increases by less than
     1e-10). Each Newton step solves with the Cholesky factor it computed (``cho_solve``).
+    ``f0`` (B, n) warm-starts the latent modes (default zeros, as scikit-learn); the final modes
+    are returned last.
     """
     B, n = Y.shape
-    f = np.zeros((B, n))
+    f = np.zeros((B, n)) if f0 is None else np.array(f0, dtype=float)
     lml_prev = np.full(B, -np.inf)
     active = np.ones(B, dtype=bool)
     n_iter = np.zeros(B, dtype=int)
@@ -171,7 +174,7 @@ def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int, keep: bool = Tru
         lml_prev[upd] = lml[~conv]
         f[idx] = fnew
         active[idx[conv]] = False
-    return lml_prev, out_pi, out_wsr, out_L, n_iter
+    return lml_prev, out_pi, out_wsr, out_L, n_iter, f
 
 
 def _stratified_subsample(y_idx: np.ndarray, n_classes: int, size: int, rng) -> np.ndarray:
@@ -335,17 +338,21 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
                 Dsel, Ysel = D[np.ix_(sub, sub)], Y[:, sub]
                 self.selection_index_ = sub
             scores = np.empty((amps.size, lss.size))
+            warm = self.selection_index_ is not None    # large sets: warm-start along the amplitudes
             for j, ls in enumerate(lss):
                 E = np.exp(-Dsel / (2.0 * ls * ls))
+                f_prev = None
                 for i, amp in enumerate(amps):
-                    scores[i, j] = _laplace_modes(amp * E, Ysel, int(self.max_iter), keep=False)[0].sum()
+                    res = _laplace_modes(amp * E, Ysel, int(self.max_iter), keep=False, f0=f_prev)
+                    scores[i, j] = res[0].sum()
+                    f_prev = res[5] if warm else None
             i, j = np.unravel_index(np.argmax(scores), scores.shape)
             amp, ls = float(amps[i]), float(lss[j])
             self.grid_scores_ = scores
             self.selected_ = True
         self.amplitude_, self.length_scale_ = amp, ls
         K = amp * np.exp(-D / (2.0 * ls * ls))
-        lml, self.pi_, self.W_sr_, self.L_, iters = _laplace_modes(K, Y, int(self.max_iter))
+        lml, self.pi_, self.W_sr_, self.L_, iters, _ = _laplace_modes(K, Y, int(self.max_iter))
         self.n_iter_ = int(iters.max())
         # Predictive variance (GPML Alg. 3.2 lines 5-6) as k** - k*^T M k*, with
         # M = W^1/2 B^-1 W^1/2 precomputed once per problem (B = L L^T) for small training sets.
