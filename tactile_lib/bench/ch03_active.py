@@ -9,7 +9,9 @@
 * ``OneVsAllGPC`` fit *with* hyperparameter selection on n = 1,000 samples of 20 classes and 78
   features (the size of a real texture-descriptor set; issue 9's target: ≤ 10 s on 2 cores),
   beside scikit-learn's ``GaussianProcessClassifier`` with its L-BFGS optimizer on the same data
-  (``quick``: n = 200). BLAS gets two threads here (the target's two cores).
+  (``quick``: n = 200). Both run with one BLAS thread (a conservative reading of "2 cores": on a
+  shared 2-core machine two OpenBLAS threads on small Cholesky factorisations thrash, 117 s
+  instead of 6 s at n = 200).
 """
 
 from __future__ import annotations
@@ -73,20 +75,19 @@ def gpc_selection_seconds(n: int = 1000, *, sklearn: bool = False, rng=0) -> tup
 
 
 def benchmarks(quick: bool) -> list[BenchResult]:
-    """Benchmarks with BLAS limited to one thread (as the tests and notebooks run), except the GPC
-    selection fit, which gets the two threads of its 2-core target."""
+    """Benchmarks with BLAS limited to one thread (as the tests and notebooks run)."""
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(1):
         out = _benchmarks(quick)
     n = 200 if quick else 1000
-    with threadpool_limits(2):
+    with threadpool_limits(1):
         ours, acc = gpc_selection_seconds(n)
         theirs, acc_sk = gpc_selection_seconds(n, sklearn=True)
     label = f"n = {n}, 20 classes, 78 features"
     out += [
         BenchResult(f"OneVsAllGPC fit + hyperparameter selection, {label}", ours, "s", 10.0, False,
-                    f"issue 9 target ≤ 10 s on 2 cores{' (at n = 1,000)' if quick else ''}; train acc {acc:.2f}"),
+                    f"issue 9 target ≤ 10 s on 2 cores, 1 BLAS thread{' (at n = 1,000)' if quick else ''}; train acc {acc:.2f}"),
         BenchResult(f"  … vs sklearn GPC with its optimizer ({theirs:.1f} s): speed-up", theirs / ours, "×", 1.0, True,
                     f"sklearn GaussianProcessClassifier, same data; train acc {acc_sk:.2f}"),
     ]
