@@ -316,6 +316,7 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
         self.Y_train_ = Y
         D = _sqdist(Xs, Xs)
         self.selection_index_ = None
+        f_init = None
         if self.amplitude is not None:
             amp, ls = float(self.amplitude), float(self.length_scale)
             if not (np.isfinite(amp) and amp > 0 and np.isfinite(ls) and ls > 0):
@@ -339,6 +340,7 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
                 self.selection_index_ = sub
             scores = np.empty((amps.size, lss.size))
             warm = self.selection_index_ is not None    # large sets: warm-start along the amplitudes
+            modes = {}
             for j, ls in enumerate(lss):
                 E = np.exp(-Dsel / (2.0 * ls * ls))
                 f_prev = None
@@ -346,13 +348,23 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
                     res = _laplace_modes(amp * E, Ysel, int(self.max_iter), keep=False, f0=f_prev)
                     scores[i, j] = res[0].sum()
                     f_prev = res[5] if warm else None
+                    if warm:
+                        modes[i, j] = res[5]
             i, j = np.unravel_index(np.argmax(scores), scores.shape)
             amp, ls = float(amps[i]), float(lss[j])
+            if warm:
+                # start the full fit from the subsample's mode, extended to every training point by
+                # the GP's latent mean (the same mode is reached in fewer Newton iterations)
+                sub = self.selection_index_
+                f_sub = modes[i, j]
+                K_all_sub = amp * np.exp(-D[:, sub] / (2.0 * ls * ls))
+                alpha = np.linalg.solve(amp * np.exp(-Dsel / (2.0 * ls * ls)) + 1e-8 * np.eye(sub.size), f_sub.T)
+                f_init = (K_all_sub @ alpha).T
             self.grid_scores_ = scores
             self.selected_ = True
         self.amplitude_, self.length_scale_ = amp, ls
         K = amp * np.exp(-D / (2.0 * ls * ls))
-        lml, self.pi_, self.W_sr_, self.L_, iters, _ = _laplace_modes(K, Y, int(self.max_iter))
+        lml, self.pi_, self.W_sr_, self.L_, iters, _ = _laplace_modes(K, Y, int(self.max_iter), f0=f_init)
         self.n_iter_ = int(iters.max())
         # Predictive variance (GPML Alg. 3.2 lines 5-6) as k** - k*^T M k*, with
         # M = W^1/2 B^-1 W^1/2 precomputed once per problem (B = L L^T) for small training sets.
