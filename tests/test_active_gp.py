@@ -188,3 +188,11 @@ def test_shannon_entropy_known_values():
 def test_shannon_entropy_rejects_non_distributions(bad, match):
     with pytest.raises(ValueError, match=match):
         shannon_entropy(np.asarray(bad, dtype=float))
+
+
+def test_warm_started_large_fit_equals_a_cold_fit():
+    X, y, Xt = _blobs(4, 30, 3, 1.5, 7)
+    warm = OneVsAllGPC(selection_samples=40).fit(X, y)
+    cold = OneVsAllGPC(amplitude=warm.amplitude_, length_scale=warm.length_scale_).fit(X, y)
+    np.testing.assert_allclose(warm.predict_proba(Xt), cold.predict_proba(Xt), atol=1e-8)
+    assert warm.log_marginal_likelihood_ == pytest.approx(cold.log_marginal_likelihood_, rel=1e-9)
