@@ -10,7 +10,7 @@ from sklearn.gaussian_process.kernels import ConstantKernel as C
 from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
 
-from tactile_lib.active.gp import OneVsAllGPC, shannon_entropy
+from tactile_lib.active.gp import DEFAULT_LENGTH_SCALE_FACTORS, OneVsAllGPC, shannon_entropy
 
 
 def _blobs(n_classes, n_per, d, sep, seed):
@@ -196,3 +196,13 @@ def test_warm_started_large_fit_equals_a_cold_fit():
     cold = OneVsAllGPC(amplitude=warm.amplitude_, length_scale=warm.length_scale_).fit(X, y)
     np.testing.assert_allclose(warm.predict_proba(Xt), cold.predict_proba(Xt), atol=1e-8)
     assert warm.log_marginal_likelihood_ == pytest.approx(cold.log_marginal_likelihood_, rel=1e-9)
+
+
+def test_warm_started_grid_scores_equal_cold_scores_on_the_subsample():
+    X, y, _ = _blobs(4, 30, 3, 1.5, 8)
+    kw = dict(standardize=False, length_scale_grid=[0.3, 1.0, 3.0, 9.0])
+    warm = OneVsAllGPC(selection_samples=40, **kw).fit(X, y)
+    sub = warm.selection_index_
+    cold = OneVsAllGPC(selection_samples=None, **kw).fit(X[sub], y[sub])
+    np.testing.assert_allclose(warm.grid_scores_, cold.grid_scores_, rtol=1e-8)
+    assert len(DEFAULT_LENGTH_SCALE_FACTORS) == 6

@@ -144,6 +144,7 @@ def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int, keep: bool = Tru
     out_L = np.empty((B, n, n)) if keep else None
     sign = 2.0 * Y - 1.0
     diag = np.arange(n)
+    diverged = np.zeros(B, dtype=bool)
     for _ in range(max_iter):
         idx = np.flatnonzero(active)
         if idx.size == 0:
@@ -166,14 +167,28 @@ def _laplace_modes(K: np.ndarray, Y: np.ndarray, max_iter: int, keep: bool = Tru
                 out_L[prob] = L
         a = b - wsr * sol
         fnew = a @ K
-        lml = -0.5 * (a * fnew).sum(1) - np.log1p(np.exp(-sign[idx] * fnew)).sum(1) - logdet
+        with np.errstate(over="ignore", invalid="ignore"):
+            lml = -0.5 * (a * fnew).sum(1) - np.log1p(np.exp(-sign[idx] * fnew)).sum(1) - logdet
+            gain = lml - lml_prev[idx]
         out_pi[idx], out_wsr[idx] = pi, wsr
         n_iter[idx] += 1
-        conv = (lml - lml_prev[idx]) < 1e-10
+        conv = gain < 1e-10
+        if f0 is not None:   # a warm start may overshoot first: only a settled likelihood counts as converged
+            div = ~np.isfinite(lml)
+            diverged[idx[div]] = True
+            conv = (conv & (gain > -1e-9 * np.maximum(1.0, np.abs(lml)))) | div
         upd = idx[~conv]
         lml_prev[upd] = lml[~conv]
         f[idx] = fnew
         active[idx[conv]] = False
+    if f0 is not None:
+        # Newton without a line search can diverge from a warm start: redo those problems cold
+        bad = np.flatnonzero(diverged | active | ~np.isfinite(lml_prev) | ~np.all(np.isfinite(f), axis=1))
+        if bad.size:
+            r = _laplace_modes(K, Y[bad], max_iter, keep)
+            lml_prev[bad], out_pi[bad], out_wsr[bad], n_iter[bad], f[bad] = r[0], r[1], r[2], n_iter[bad] + r[4], r[5]
+            if keep:
+                out_L[bad] = r[3]
     return lml_prev, out_pi, out_wsr, out_L, n_iter, f
 
 
@@ -356,10 +371,8 @@ class OneVsAllGPC(ClassifierMixin, BaseEstimator):
                 # start the full fit from the subsample's mode, extended to every training point by
                 # the GP's latent mean (the same mode is reached in fewer Newton iterations)
                 sub = self.selection_index_
-                f_sub = modes[i, j]
-                K_all_sub = amp * np.exp(-D[:, sub] / (2.0 * ls * ls))
-                alpha = np.linalg.solve(amp * np.exp(-Dsel / (2.0 * ls * ls)) + 1e-8 * np.eye(sub.size), f_sub.T)
-                f_init = (K_all_sub @ alpha).T
+                K_sub_all = amp * np.exp(-D[sub, :] / (2.0 * ls * ls))
+                f_init = (Ysel - expit(modes[i, j])) @ K_sub_all          # Laplace predictive mean
             self.grid_scores_ = scores
             self.selected_ = True
         self.amplitude_, self.length_scale_ = amp, ls
