@@ -2,10 +2,11 @@
 
 Subcommands
 -----------
-run [NOTEBOOK ...] [--scale default|paper] [--dask ADDRESS]
+run [NOTEBOOK ...] [--scale default|paper] [--dask ADDRESS] [--scoreboard PATH]
     Execute the notebooks in order (all by default) headless with nbclient; executed copies go to
     ``.executed/`` (git-ignored), recordings to ``recordings/``. Stops at the first failing
-    notebook with its error and exit status 1. Prints the scoreboard of registered claims.
+    notebook with its error and exit status 1. Prints the scoreboard of registered claims; a
+    complete run also writes it as Markdown (``figures/scoreboard.md`` at paper scale).
 bench [CHAPTER ...] [--quick]
     Print the benchmark ratio table.
 datasets [NAME ...]
@@ -30,6 +31,7 @@ import importlib
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 # The runtime (which reads TACTILE_SCALE and raises on a bad value) is imported inside main(), so a
 # bad environment gives a one-line error, not a traceback.
@@ -75,7 +77,18 @@ def _cmd_run(args) -> int:
     print()
     print("Scoreboard of registered claims (measured in this run)")
     print(format_scoreboard(claims))
+    from .notebooks import list_notebooks
     from .runtime import recordings_dir
+
+    if [n.resolve() for n in notebooks] == [n.resolve() for n in list_notebooks()]:
+        from .experiments import write_scoreboard
+        from .viz import figures_dir
+
+        # A complete run writes the Markdown scoreboard the README links to: figures/ at paper scale,
+        # .executed/figures/ at default scale (like every figure).
+        target = Path(args.scoreboard) if args.scoreboard else figures_dir(args.scale) / "scoreboard.md"
+        path = write_scoreboard(target, claims, scale=args.scale)
+        print(f"Scoreboard written to {path.resolve()}")
 
     print(f"\nExecuted notebooks: {EXECUTED_DIR.resolve()}/ · replay a run: `rerun {recordings_dir().resolve()}/<name>.rrd`")
     return 0
@@ -157,6 +170,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="execute the workbook's notebooks and print the claims scoreboard")
     run.add_argument("notebooks", nargs="*", help="notebook names or numbers (default: all, in order)")
+    run.add_argument("--scoreboard", metavar="PATH",
+                     help="where a complete run writes its Markdown scoreboard (default: figures/scoreboard.md at "
+                          "paper scale, .executed/figures/scoreboard.md at default scale)")
     run.add_argument("--scale", type=_scale_arg, default=SCALE, metavar="{" + ",".join(SCALES) + "}",
                      help="default: TACTILE_SCALE, else 'default'")
     run.add_argument("--timeout", type=int, default=1800, help="per-cell timeout, s")

@@ -160,6 +160,10 @@ def execute_notebook(path: str | Path, *, scale: str = "default", timeout: int =
     env = {**os.environ, "TACTILE_SCALE": resolve_scale(scale), "TACTILE_NOTEBOOK": path.stem,
            "TACTILE_CLAIMS_FILE": str(claims.resolve())}
     env.setdefault("MPLBACKEND", "Agg")
+    # The studies fit many small models: one BLAS/OpenMP thread each is fastest and makes the timings
+    # the same as under the test command (tests/conftest.py pins them too). An explicit setting wins.
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.setdefault(var, "1")
     if WORKBOOK_FOUND and "TACTILE_HOME" not in env and "TACTILE_ROOT" not in env:
         env["TACTILE_HOME"] = str(PROJECT_ROOT)        # a notebook outside the checkout finds its data
     t0 = time.perf_counter()

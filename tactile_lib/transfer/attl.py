@@ -503,7 +503,7 @@ class HybridGPC(ClassifierMixin, BaseEstimator):
         lml_total = 0.0
         for c, (Xc, Yc, D, scale, m) in enumerate(probs):
             K = amp * np.exp(-D / (2.0 * ls * ls)) * scale
-            lml, pi, wsr, L = _laplace_modes(K, Yc[None], int(self.max_iter))
+            lml, pi, wsr, L, *_ = _laplace_modes(K, Yc[None], int(self.max_iter))
             Binv = cho_solve((L[0], True), np.eye(Xc.shape[0]), check_finite=False)
             M = wsr[0][:, None] * Binv * wsr[0][None, :]
             dom = np.ones(Xc.shape[0])
