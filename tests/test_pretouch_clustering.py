@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tactile_lib.pretouch import (Box, PretouchConfig, SyntheticWorkspace, box_iou, explore,
+from tactile_lib.pretouch import (Box, OccupancyGrid, PretouchConfig, SyntheticWorkspace, box_iou, explore_workspace,
                                   localise_objects, random_layout, score_localisation,
                                   threshold_clusters)
 
@@ -11,9 +11,24 @@ CFG = PretouchConfig()
 
 
 def sweep_map(boxes, moves=None, cfg=CFG, seed=0):
-    """A full uniform sweep (every column sensed once or twice)."""
+    """A full sweep (every column sensed once or twice) with the cone sensor."""
     n = moves if moves is not None else 2 * cfg.grid_shape[0] * cfg.grid_shape[1] - 3
-    return explore(SyntheticWorkspace(boxes, cfg, rng=seed), "uniform", cfg, max_moves=n).probabilities
+    return explore_workspace(SyntheticWorkspace(boxes, cfg, rng=seed), "sweep", cfg, max_moves=n).probabilities
+
+
+def ideal_map(boxes, cfg=CFG):
+    """The occupancy map a perfect sensor would leave: cells whose centres lie in a box at 0.99.
+
+    Clustering is tested on it; what the cone sensor does to the map is tested separately
+    (``test_cone_sensor_widens_the_detected_footprint``)."""
+    from tactile_lib.pretouch import points_in_boxes
+
+    g = OccupancyGrid(cfg)
+    c = g.cell_centres().reshape(-1, 3)
+    inside = points_in_boxes(c[:, :2], boxes)
+    tops = np.array([b.centre[2] + b.size[2] / 2 for b in boxes]) if boxes else np.zeros(0)
+    occ = (inside & (c[:, 2, None] <= tops[None, :])).any(axis=1) if boxes else np.zeros(len(c), bool)
+    return np.where(occ, 0.99, 0.01).reshape(g.shape)
 
 
 def test_empty_workspace_gives_zero_objects():
@@ -33,7 +48,7 @@ def test_single_cells_are_dropped_and_diagonal_cells_connect():
 
 def test_one_object_centroid_within_a_cell():
     truth = [Box((0.47, 0.31, 0.035), (0.16, 0.11, 0.07), yaw=0.4)]
-    det = localise_objects(sweep_map(truth), CFG)
+    det = localise_objects(ideal_map(truth), CFG)
     assert len(det) == 1
     err = np.abs(np.asarray(det[0].centre) - np.asarray(truth[0].centre))
     assert np.all(err[:2] <= CFG.cell_size[:2])
@@ -50,11 +65,24 @@ def test_object_touching_the_border_is_found():
 def test_two_separated_objects_are_counted_and_oriented():
     truth = [Box((0.25, 0.30, 0.03), (0.24, 0.08, 0.06), yaw=0.0),
              Box((0.80, 0.30, 0.03), (0.24, 0.08, 0.06), yaw=np.pi / 2)]
-    det = localise_objects(sweep_map(truth), CFG)
+    det = localise_objects(ideal_map(truth), CFG)
     assert len(det) == 2
     det = sorted(det, key=lambda b: b.centre[0])
     assert abs(det[0].yaw) < 0.3 and abs(abs(det[1].yaw) - np.pi / 2) < 0.3
     assert score_localisation(det, truth, CFG)["count_correct"]
+
+
+def test_cone_sensor_widens_the_detected_footprint():
+    """Documented behaviour: the 5-cm cone sees an object from the neighbouring columns, so a full
+    sweep marks more columns than the object covers (the paper's 'low spatial resolution')."""
+    truth = [Box((0.47, 0.31, 0.035), (0.16, 0.11, 0.07), yaw=0.4)]
+    p = sweep_map(truth)
+    det = localise_objects(p, CFG)
+    assert len(det) == 1 and score_localisation(det, truth, CFG)["all_found"]
+    n_true = int((ideal_map(truth) > 0.5).any(axis=2).sum())
+    n_seen = int((p > CFG.threshold).any(axis=2).sum())
+    assert n_seen > n_true
+    assert det[0].size[0] * det[0].size[1] > truth[0].size[0] * truth[0].size[1]
 
 
 def test_box_iou_known_answers():

@@ -95,17 +95,22 @@ def test_object_reading_raises_the_top_cell():
     col = g.p[3, 4]
     assert col[7] > 0.9 and np.all(col[8:] < 0.01)
     assert np.allclose(col[:7], 0.5, atol=0.05)  # occluded cells keep the prior
-    assert np.all(g.p[4, 4] == 0.5)  # untouched column
+    assert np.all(g.p[8, 4] == 0.5)  # a column outside every cone is untouched
+    assert g.p[4, 4, 7] > 0.5  # the neighbouring column is inside the cone: updated, with a smaller weight
 
 
 def test_readings_of_one_column_are_fused_as_independent():
-    """Eq. 1: one Bayes step with the product of the 7 sensors' likelihoods per hypothesis."""
+    """Eq. 1: one Bayes step with the product of the 7 sensors' likelihoods per hypothesis, each
+    tempered by its footprint weight P_D (Eq. 3) for this column."""
+    from tactile_lib.pretouch import detection_probability
+
     cfg = PretouchConfig()
     g = OccupancyGrid(cfg)
     xy = cfg.sensor_positions((5, 5))
     z = np.linspace(0.0, 0.02, 7)
     g.update(xy, z)
-    ll = g.hypothesis_log_likelihood(z).sum(axis=0)  # top-down hypotheses, free last
+    w = detection_probability(np.hypot(*(xy - cfg.column_centre((5, 5))).T))
+    ll = w @ g.hypothesis_log_likelihood(z)  # top-down hypotheses, free last
     expected = brute_force_posterior(np.full(10, 0.5), ll)[::-1]
     assert np.allclose(g.p[5, 5], expected, atol=1e-9)
 

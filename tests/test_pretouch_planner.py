@@ -5,7 +5,7 @@ import pytest
 
 from tactile_lib.pretouch import (ActivePlanner, Box, OccupancyGrid, PretouchConfig, RandomPlanner,
                                   SweepPlanner, SyntheticWorkspace, detection_kernel,
-                                  detection_probability, explore, neighbours)
+                                  detection_probability, explore_workspace, neighbours)
 
 SMALL = PretouchConfig(workspace_size=(0.4, 0.24, 0.1), grid_shape=(10, 9, 10), max_moves=200)
 
@@ -71,7 +71,7 @@ def test_random_planner_is_seeded():
 
 def test_explore_empty_workspace_lowers_entropy_and_stops():
     ws = SyntheticWorkspace([], SMALL, rng=0)
-    r = explore(ws, "uniform", SMALL, max_moves=50)
+    r = explore_workspace(ws, "sweep", SMALL, max_moves=50)
     assert r.entropy.shape == (51,) and r.columns.shape == (51, 2) and r.trajectory.shape == (51, 3)
     assert r.entropy[-1] < r.entropy[0] < 1.0
     assert np.allclose(r.trajectory[:, 2], SMALL.sensor_height)
@@ -79,14 +79,14 @@ def test_explore_empty_workspace_lowers_entropy_and_stops():
 
 def test_entropy_stop_criterion():
     cfg = PretouchConfig(workspace_size=(0.12, 0.08, 0.03), grid_shape=(3, 3, 3), entropy_stop=0.2)
-    r = explore(SyntheticWorkspace([], cfg, rng=1), "uniform", cfg, max_moves=100)
+    r = explore_workspace(SyntheticWorkspace([], cfg, rng=1), "sweep", cfg, max_moves=100)
     assert r.stopped == "entropy" and r.entropy[-1] < 0.2 and r.n_moves < 100
 
 
-@pytest.mark.parametrize("strategy", ["active", "uniform", "random"])
+@pytest.mark.parametrize("strategy", ["active", "sweep", "random"])
 def test_explore_is_deterministic_for_a_seed(strategy):
     box = Box((0.2, 0.12, 0.03), (0.1, 0.08, 0.06))
-    runs = [explore(SyntheticWorkspace([box], SMALL, rng=5), strategy, SMALL, rng=2, max_moves=40) for _ in range(2)]
+    runs = [explore_workspace(SyntheticWorkspace([box], SMALL, rng=5), strategy, SMALL, rng=2, max_moves=40) for _ in range(2)]
     assert np.array_equal(runs[0].columns, runs[1].columns)
     assert np.array_equal(runs[0].probabilities, runs[1].probabilities)
 
@@ -94,12 +94,12 @@ def test_explore_is_deterministic_for_a_seed(strategy):
 def test_explore_bad_inputs():
     ws = SyntheticWorkspace([], SMALL, rng=0)
     with pytest.raises(ValueError, match="strategy"):
-        explore(ws, "spiral", SMALL, max_moves=3)
+        explore_workspace(ws, "spiral", SMALL, max_moves=3)
     with pytest.raises(ValueError, match="max_moves"):
-        explore(ws, "active", SMALL, max_moves=-1)
+        explore_workspace(ws, "active", SMALL, max_moves=-1)
     with pytest.raises(TypeError, match="callable"):
-        explore(None, "active", SMALL)
+        explore_workspace(None, "active", SMALL)
     with pytest.raises(ValueError, match=r"\[0, 1\]"):
-        explore(lambda xy: np.full(len(xy), 2.0), "active", SMALL, max_moves=2)
+        explore_workspace(lambda xy: np.full(len(xy), 2.0), "active", SMALL, max_moves=2)
     with pytest.raises(ValueError, match="7 readings"):
-        explore(lambda xy: np.zeros(3), "active", SMALL, max_moves=2)
+        explore_workspace(lambda xy: np.zeros(3), "active", SMALL, max_moves=2)

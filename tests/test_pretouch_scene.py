@@ -28,7 +28,9 @@ def test_ray_cast_distances_match_the_object_tops(scene):
     tops = np.array([b.size[2] for b in scene.truth])
     # centres of boxes and crosses are on the object; a heart or triangle centre may be too
     on = np.array([s.shape in ("box", "cross") for s in scene.specs])
-    assert np.allclose(d[on], 0.10 - tops[on], atol=2e-3)
+    # the cone's nearest hit is the top below (or something nearer inside the cone, never farther)
+    assert np.all(d[on] <= 0.10 - tops[on] + 2e-3)
+    assert np.median(np.abs(d[on] - (0.10 - tops[on]))) < 2e-3
     free = np.array([[0.003, 0.003]])
     if not points_in_boxes(free, scene.truth).any():
         assert scene.distances(free)[0] == pytest.approx(0.10, abs=2e-3)
@@ -59,7 +61,8 @@ def test_repetition_rows_are_tidy_and_deterministic():
     assert a == b
     moves = sorted({r["move"] for r in a})
     assert moves == [0, 10, 20, 30]
-    assert {r["strategy"] for r in a} == {"active", "uniform", "random"}
+    assert {r["strategy"] for r in a} == {"active", "sweep", "sweep_wide", "random"}
+    assert all(0.0 <= r["entropy_resolvable"] <= 1.0 for r in a)
     loc = [r for r in a if "n_detected" in r]
     assert {r["move"] for r in loc} == {20, 30} and all(r["n_true"] == 9 for r in loc)
     assert all(0.0 <= r["entropy"] <= 1.0 for r in a)
@@ -78,9 +81,10 @@ def test_merge_study_fails_for_touching_objects_and_succeeds_far_apart():
 
     rows = merge_study([0.0, 0.12], axes=("x",), n_trials=2, rng=0)
     by_gap = {g: [r["count_correct"] for r in rows if r["gap_m"] == g] for g in (0.0, 0.12)}
-    assert not any(by_gap[0.0]) and all(r["n_detected"] == 1 for r in rows if r["gap_m"] == 0.0)
-    assert any(by_gap[0.12])
-    assert not any(r["resolved"] for r in rows if r["gap_m"] == 0.0)
+    res = {g: [r["resolved"] for r in rows if r["gap_m"] == g] for g in (0.0, 0.12)}
+    assert all(by_gap[0.12]) and all(res[0.12])
+    assert sum(res[0.0]) < sum(res[0.12])          # touching objects merge in at least one trial
+    assert any(r["n_detected"] == 1 for r in rows if r["gap_m"] == 0.0)
     with pytest.raises(ValueError, match="gaps_m"):
         merge_study([-0.01])
 

@@ -2,9 +2,11 @@
 skin patch held horizontal at the top of a 110 × 64 × 10 cm workspace, proximity readings from
 ray casts.
 
-Each of the 7 proximity sensors casts one ray straight down (one vectorised ``rayTestBatch`` per
-move); the distance to the first surface (an object's top or the table) goes through the skin's
-proximity model. Two sensor models are offered:
+Each of the 7 proximity sensors casts a bundle of 19 rays inside its emission cone
+(:func:`tactile_lib.pretouch.footprint.cone_ray_directions`: half-angle atan(d_max / H) ≈ 26.6°,
+the footprint of Eq. 3 that the filter and the planner use too), all 133 rays in one vectorised
+``rayTestBatch`` per move; the nearest hit (an object's top or side, or the table) goes through
+the skin's proximity model. Two sensor models are offered:
 
 * ``"extrapolated"`` (default): the paper's calibration Gaussians, linearly interpolated up to
   5 cm, and beyond 5 cm the mean continues the table's exponential decay (the sensor's range is
@@ -33,12 +35,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..pretouch import (
-    STRATEGIES,
+    PLANNERS,
     Box,
+    OccupancyGrid,
     PretouchConfig,
     SyntheticWorkspace,
-    explore,
+    cone_ray_directions,
+    explore_workspace,
     localise_objects,
+    points_in_boxes,
+    proximity_mean_std,
     random_layout,
     score_localisation,
 )
@@ -48,7 +54,7 @@ from ..sim.sensors import proximity_reading
 from ..sim.world import World
 
 __all__ = ["PretouchSceneConfig", "PretouchScene", "fit_to_workspace", "pretouch_repetition",
-           "run_strategies", "merge_study", "merge_workspace_config"]
+           "run_strategies", "merge_study", "merge_workspace_config", "resolvable_cells", "largest_gap"]
 
 SENSOR_MODELS = ("extrapolated", "sim")
 
@@ -141,9 +147,10 @@ class PretouchScene:
         self.table_id = create_table(self.world, size=(L, W, 0.02), height=0.0)
         self.body_ids = [create_body(self.world, s, (b.centre[0], b.centre[1], 0.0), b.yaw)
                          for s, b in zip(self.specs, self.truth)]
+        self.ray_directions = cone_ray_directions(self.pretouch)
 
     def distances(self, sensor_xy) -> np.ndarray:
-        """Straight-down ray-cast distance from each sensor (at the workspace top) to the first surface, m.
+        """Distance from each sensor (at the workspace top) to the nearest surface inside its cone, m.
 
         Parameters
         ----------
@@ -152,18 +159,21 @@ class PretouchScene:
         Returns
         -------
         ndarray of shape (n,)
-            Rays that hit nothing (off the table) report 0.2 m, beyond the sensor's reach.
+            The nearest of the sensor's cone rays; a sensor none of whose rays hits anything (off the
+            table) reports 0.2 m, the end of the sensor's range (Table I).
         """
         xy = np.asarray(sensor_xy, dtype=float)
         if xy.ndim != 2 or xy.shape[1] != 2 or not np.all(np.isfinite(xy)):
             raise ValueError(f"sensor_xy must be a finite (n, 2) array, m; received shape {xy.shape}")
         top = self.pretouch.sensor_height
-        length = top + 0.1
-        frm = np.column_stack([xy, np.full(len(xy), top)])
-        to = np.column_stack([xy, np.full(len(xy), top - length)])
+        length = 0.2
+        d = self.ray_directions                                            # (r, 3)
+        frm = np.repeat(np.column_stack([xy, np.full(len(xy), top)]), len(d), axis=0)
+        to = frm + length * np.tile(d, (len(xy), 1))
         hits = self.world.call("rayTestBatch", frm.tolist(), to.tolist())
-        frac = np.array([h[2] if h[0] >= 0 else np.inf for h in hits])
-        return np.where(np.isfinite(frac), frac * length, 0.2)
+        frac = np.array([h[2] if h[0] >= 0 else np.inf for h in hits]).reshape(len(xy), len(d))
+        near = frac.min(axis=1)
+        return np.where(np.isfinite(near), near * length, 0.2)
 
     def readings_from_distances(self, distances, rng) -> np.ndarray:
         """The skin's proximity readings in [0, 1] for distances (m) under the configured model."""
@@ -185,7 +195,7 @@ class PretouchScene:
         self.close()
 
 
-def run_strategies(rng=None, *, strategies=STRATEGIES, max_moves: int = 600, snapshot_moves=(300,),
+def run_strategies(rng=None, *, strategies=PLANNERS, max_moves: int = 600, snapshot_moves=(300,),
                    scene_config: PretouchSceneConfig | None = None) -> dict:
     """One repetition: one random layout, every strategy explores it with its own noise stream.
 
@@ -200,12 +210,74 @@ def run_strategies(rng=None, *, strategies=STRATEGIES, max_moves: int = 600, sna
     with PretouchScene(scene_config, rng=layout_rng) as scene:
         out = {"truth": scene.truth, "config": scene.pretouch, "specs": scene.specs, "results": {}}
         for k, s in enumerate(strategies):
-            out["results"][s] = explore(scene.reader(rest[2 * k]), s, scene.pretouch, rng=rest[2 * k + 1],
+            out["results"][s] = explore_workspace(scene.reader(rest[2 * k]), s, scene.pretouch, rng=rest[2 * k + 1],
                                         max_moves=max_moves, snapshot_moves=snapshot_moves)
     return out
 
 
-def pretouch_repetition(rng, repetition: int = 0, *, strategies=STRATEGIES, max_moves: int = 600,
+def resolvable_cells(truth, config: PretouchConfig) -> np.ndarray:
+    """Cells that a proximity reading from the skin can ever make certain; bool (nx, ny, nz).
+
+    Two kinds of cell stay near the prior whatever the strategy, and set the floor of the grid
+    entropy (measured in notebook 02):
+
+    * cells *below an object's top* (the truth boxes): every reading stops at the top, so they are
+      occluded (``extend_to_floor`` fills them in only after clustering);
+    * cells deeper than the sensor can resolve: a first hit there changes the mean reading by less
+      than one standard deviation from the empty column's (table) reading (§VII-B1's Gaussians,
+      ``beyond_table`` as configured) — with the extrapolated model the last 3 cm above the table.
+
+    Parameters
+    ----------
+    truth : list of Box
+    config : PretouchConfig
+
+    Returns
+    -------
+    ndarray of bool, shape (nx, ny, nz)
+    """
+    g = OccupancyGrid(config)
+    nz = config.grid_shape[2]
+    dz = config.cell_size[2]
+    depth = (np.arange(nz)[::-1] + 0.5) * dz                              # depth of layer k below the skin
+    mu, sd = proximity_mean_std(depth, config.beyond_table)
+    mu_free, _ = proximity_mean_std(np.array([config.workspace_size[2]]), config.beyond_table)
+    layer_ok = np.abs(mu - mu_free[0]) > sd
+    c = g.cell_centres().reshape(-1, 3)
+    if truth:
+        inside = points_in_boxes(c[:, :2], truth)
+        tops = np.array([b.centre[2] + b.size[2] / 2 for b in truth])
+        below = (inside & (c[:, 2, None] < tops[None, :] - dz)).any(axis=1)
+    else:
+        below = np.zeros(len(c), bool)
+    return (~below).reshape(g.shape) & layer_ok[None, None, :]
+
+
+def largest_gap(frame, better: str, worse: str, *, by: str = "strategy", x: str = "move", y: str = "entropy",
+                relative: bool = True) -> tuple[int, float]:
+    """Where along the mean curves ``better`` leads ``worse`` most, as the paper's "up to" reads.
+
+    Parameters
+    ----------
+    frame : DataFrame of :func:`pretouch_repetition` rows
+    better, worse : strategy names
+    relative : bool
+        Gap as a fraction of ``worse``'s entropy (the paper's "%"), else in entropy units.
+
+    Returns
+    -------
+    (move, gap) : the move of the largest gap and the gap there (positive: ``better`` lower).
+    """
+    m = frame.groupby([by, x])[y].mean().unstack(by)
+    if better not in m or worse not in m:
+        raise ValueError(f"frame must hold strategies {better!r} and {worse!r}; it holds {list(m.columns)}")
+    gap = (m[worse] - m[better]) / (m[worse] if relative else 1.0)
+    gap = gap.dropna()
+    k = gap.idxmax()
+    return int(k), float(gap.loc[k])
+
+
+def pretouch_repetition(rng, repetition: int = 0, *, strategies=PLANNERS, max_moves: int = 600,
                         record_every: int = 10, localise_at=(300,),
                         scene_config: PretouchSceneConfig | None = None) -> list[dict]:
     """Experiment function for :func:`tactile_lib.experiments.run_repetitions`.
@@ -214,20 +286,27 @@ def pretouch_repetition(rng, repetition: int = 0, *, strategies=STRATEGIES, max_
     -------
     list of dict
         One row per strategy and recorded move (every ``record_every`` moves and the last one):
-        ``strategy``, ``move``, ``entropy``; rows at ``localise_at`` moves and at the last move
+        ``strategy``, ``move``, ``entropy`` (normalised, all cells), ``entropy_resolvable`` (the
+        cells of :func:`resolvable_cells` only); rows at ``localise_at`` moves and at the last move
         also carry ``n_true``, ``n_detected``, ``n_found``, ``count_correct``, ``all_found``,
         ``centroid_error_xy_m``, ``mean_iou`` (absent from the other rows).
     """
     loc = sorted({int(m) for m in localise_at if 0 <= int(m) <= max_moves} | {int(max_moves)})
-    run = run_strategies(rng, strategies=strategies, max_moves=max_moves, snapshot_moves=loc,
+    snaps = sorted(set(range(0, int(max_moves) + 1, int(record_every))) | set(loc))
+    run = run_strategies(rng, strategies=strategies, max_moves=max_moves, snapshot_moves=snaps,
                          scene_config=scene_config)
     cfg, truth = run["config"], run["truth"]
+    mask = resolvable_cells(truth, cfg)
     rows = []
     for s, res in run["results"].items():
         moves = sorted(set(range(0, res.n_moves + 1, record_every)) | {res.n_moves} | set(m for m in loc if m <= res.n_moves))
         for m in moves:
-            row = {"strategy": s, "move": int(m), "entropy": float(res.entropy[m])}
+            row = {"strategy": s, "move": int(m), "entropy": float(res.entropy[m]), "entropy_resolvable": np.nan}
             p = res.snapshots.get(m, res.probabilities if m == res.n_moves else None)
+            if p is not None:
+                from ..pretouch import normalised_entropy
+
+                row["entropy_resolvable"] = normalised_entropy(p[mask])
             if m in loc and p is not None:
                 sc = score_localisation(localise_objects(p, cfg), truth, cfg)
                 row.update({k: sc[k] for k in ("n_true", "n_detected", "n_found", "count_correct", "all_found",
@@ -302,7 +381,7 @@ def merge_study(gaps_m, *, axes=("x", "y"), n_trials: int = 6, size=(0.12, 0.08,
                 shift[k] = (size[k] + gap) / 2
                 boxes = [Box((*(c - shift), size[2] / 2), tuple(size)), Box((*(c + shift), size[2] / 2), tuple(size))]
                 ws = SyntheticWorkspace(boxes, cfg, rng=g)
-                res = explore(ws, "uniform", cfg, max_moves=n_moves)
+                res = explore_workspace(ws, "sweep", cfg, max_moves=n_moves)
                 det = localise_objects(res.probabilities, cfg)
                 sc = score_localisation(det, boxes, cfg)
                 rows.append({"axis": axis, "gap_m": float(gap), "trial": trial, "n_detected": sc["n_detected"],

@@ -1,9 +1,12 @@
 """The workspace as an occupancy probability grid, updated from proximity readings (kaboli-ral §III-B, Eq. 1).
 
-The skin is held horizontal at the top of the workspace. Each proximity sensor looks straight
-down its *column* of ``m`` cells (the orange cells of the paper's Fig. 3). What the reading
-measures is the distance to the *first* occupied cell of that column — or to the table below the
-workspace when the column is empty. The filter therefore uses the first-hit forward model:
+The skin is held horizontal at the top of the workspace. Each proximity sensor looks down an
+emission cone (:mod:`.footprint`: half-angle atan(d_max / H) ≈ 26.6°, the cone of the paper's
+Fig. 3) and reads the nearest surface inside it. The filter models each column of ``m`` cells
+the cone covers with the first-hit forward model — what the reading measures is the distance to
+the *first* occupied cell of that column, or to the table below the workspace when it is empty —
+and tempers that column's likelihood by the Eq. 3 footprint weight ``P_D`` of the column (the
+probability that the reading came from it; the same function the planner's Eq. 2 uses):
 
 * hypothesis ``k < m``: cells ``0 … k−1`` (counted from the top) are free and cell ``k`` is
   occupied, prior mass ``P_k = p_k ∏_{i<k} (1 − p_i)``; the sensor sees the object's top at a
@@ -16,8 +19,9 @@ The likelihood of a reading ``z`` under a hypothesis is the paper's Gaussian ``N
 the cell). Readings are normalised to [0, 1], so a reading of exactly 0 (or 1) is a *censored*
 observation: its likelihood is the Gaussian's mass below 0, ``Φ(−μ/σ)`` (above 1: ``Φ((μ−1)/σ)``),
 not the density at 0. Without this, the positive half of the noise around a near-zero mean looks
-like evidence for a closer surface and deep empty cells drift to "occupied". Readings of several sensors are independent given the column (Eq. 1), so their
-log-likelihoods add per hypothesis; one exact Bayes update then gives every cell's posterior
+like evidence for a closer surface and deep empty cells drift to "occupied". Readings of several
+sensors are independent given the column (Eq. 1), so their weighted log-likelihoods add per
+hypothesis; one exact Bayes update then gives every cell's posterior
 marginal
 
     P(occ_j | z) = [ p_j Σ_{k<j} P_k L_k + P_j L_j ] / Σ_k P_k L_k,
@@ -34,6 +38,7 @@ import numpy as np
 
 from ..skin_spec import proximity_mean_std
 from .config import PretouchConfig
+from .footprint import sensor_footprint
 
 __all__ = [
     "proximity_mean_std",
@@ -41,7 +46,7 @@ __all__ = [
     "column_posterior",
     "binary_entropy",
     "normalised_entropy",
-    "check_readings",
+    "check_proximity_readings",
     "OccupancyGrid",
 ]
 
@@ -62,7 +67,7 @@ def proximity_log_likelihood(readings, distance_m, beyond_table: str = "extrapol
     -------
     ndarray of shape (n, k)
     """
-    z = check_readings(readings)
+    z = check_proximity_readings(readings)
     mu, sd = proximity_mean_std(np.atleast_1d(np.asarray(distance_m, dtype=float)), beyond_table)
     return np.log(np.maximum(_censored_density(z[:, None], mu[None, :], sd[None, :]), 1e-300))
 
@@ -77,7 +82,7 @@ def _censored_density(z, mu, sd):
     return np.where(z >= 1.0, ndtr((mu - 1.0) / sd), dens)
 
 
-def check_readings(readings, name: str = "readings") -> np.ndarray:
+def check_proximity_readings(readings, name: str = "readings") -> np.ndarray:
     """Validate proximity readings: a 1-D finite array in [0, 1]; returns it as float."""
     z = np.asarray(readings, dtype=float)
     if z.ndim != 1:
@@ -134,25 +139,37 @@ def column_posterior(prior, log_likelihood, prob_floor: float = 1e-9) -> np.ndar
 
 
 def binary_entropy(p) -> np.ndarray:
-    """Shannon entropy of Bernoulli(p) in bits, elementwise (0 at p ∈ {0, 1})."""
+    """Shannon entropy of Bernoulli(p) in nats, elementwise (0 at p ∈ {0, 1}, ln 2 at p = 0.5).
+
+    Parameters
+    ----------
+    p : float or ndarray
+        Probabilities in [0, 1].
+
+    Returns
+    -------
+    ndarray, the shape of ``p``
+        ``entr(p) + entr(1 − p)`` (:func:`scipy.special.entr`), nats.
+    """
+    from scipy.special import entr
+
     p = np.asarray(p, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        h = -(p * np.log2(p) + (1 - p) * np.log2(1 - p))
-    return np.where((p <= 0) | (p >= 1), 0.0, h)
+    return entr(p) + entr(1.0 - p)
 
 
 def normalised_entropy(p) -> float:
-    """Normalised Shannon entropy of an occupancy grid: mean cell entropy in bits, in [0, 1].
+    """Normalised Shannon entropy of an occupancy grid: mean cell entropy / ln 2, in [0, 1].
 
-    1 for the uniform prior (every cell 0.5), 0 for a grid that is certain everywhere. The paper
-    stops exploring below 1 % (kaboli-ral §III-B).
+    The cell entropies are in nats (:func:`binary_entropy`); dividing by the largest value, ln 2,
+    makes the mean dimensionless: 1 for the uniform prior (every cell 0.5), 0 for a grid that is
+    certain everywhere. The paper stops exploring below 1 % (kaboli-ral §III-B).
     """
     p = np.asarray(p, dtype=float)
     if p.size == 0:
         raise ValueError("p must not be empty")
     if not np.all(np.isfinite(p)) or p.min() < 0 or p.max() > 1:
         raise ValueError("p must contain finite probabilities in [0, 1]")
-    return float(binary_entropy(p).mean())
+    return float(binary_entropy(p).mean() / np.log(2.0))
 
 
 class OccupancyGrid:
@@ -239,7 +256,7 @@ class OccupancyGrid:
         -------
         ndarray of shape (n, nz + 1)
         """
-        z = check_readings(readings)
+        z = check_proximity_readings(readings)
         dens = _censored_density(z[:, None, None], self._mu[None], self._sd[None])  # (n, nz, S)
         ll_hit = np.log(np.maximum(dens.mean(axis=2), 1e-300))
         ll_free = np.log(np.maximum(_censored_density(z[:, None], self._mu_free[None], self._sd_free[None]), 1e-300))
@@ -248,6 +265,12 @@ class OccupancyGrid:
     # ------------------------------------------------------------------ update
     def update(self, sensor_xy, readings) -> np.ndarray:
         """Fuse one set of simultaneous readings (kaboli-ral Eq. 1) into the grid, in place.
+
+        Every reading informs every column inside its sensor's cone footprint
+        (:func:`tactile_lib.pretouch.footprint.sensor_footprint`), its log-likelihood tempered by
+        the Eq. 3 weight ``P_D(‖sensor − column‖)``; readings of several sensors are independent
+        given the column, so their weighted log-likelihoods add (Eq. 1). Columns outside every
+        cone are not touched.
 
         Parameters
         ----------
@@ -261,17 +284,15 @@ class OccupancyGrid:
         ndarray of shape (u, 2)
             The distinct columns updated.
         """
-        z = check_readings(readings)
+        z = check_proximity_readings(readings)
         ij = self.columns_of(sensor_xy)
         if ij.shape[0] != z.shape[0]:
             raise ValueError(f"sensor_xy and readings must have the same length; received {ij.shape[0]} and {z.shape[0]}")
         if z.size == 0:
             return ij
-        flat = ij[:, 0] * self.shape[1] + ij[:, 1]
-        uniq, inv = np.unique(flat, return_inverse=True)
-        ll = np.zeros((uniq.size, self.shape[2] + 1))
-        np.add.at(ll, inv, self.hypothesis_log_likelihood(z))  # independent sensors: Eq. 1
-        ui, uj = np.divmod(uniq, self.shape[1])
+        cols, w = sensor_footprint(self.config, sensor_xy)
+        ll = w.T @ self.hypothesis_log_likelihood(z)            # (u, nz + 1): tempered, summed (Eq. 1)
+        ui, uj = cols[:, 0], cols[:, 1]
         col_top_down = self.p[ui, uj, ::-1]  # (u, nz), cell 0 nearest the skin
         post = column_posterior(col_top_down, ll, self.config.prob_floor)[:, ::-1]
         self.p[ui, uj, :] = post
@@ -279,12 +300,21 @@ class OccupancyGrid:
         self._h_sum += float(h_new.sum() - self._h[ui, uj, :].sum())
         self._h[ui, uj, :] = h_new
         self.n_updates += 1
-        return np.stack([ui, uj], axis=1)
+        return cols
 
     # ------------------------------------------------------------------ summaries
     def entropy(self) -> float:
-        """Normalised Shannon entropy of the grid in [0, 1] (mean cell entropy, bits)."""
-        return max(0.0, self._h_sum / self.p.size)
+        """Normalised Shannon entropy of the grid in [0, 1]: mean cell entropy (nats) / ln 2."""
+        return max(0.0, self._h_sum / self.p.size / np.log(2.0))
+
+    def entropy_of(self, mask) -> float:
+        """Normalised entropy (mean nats / ln 2) of the cells where ``mask`` (nx, ny, nz) is True."""
+        m = np.asarray(mask, dtype=bool)
+        if m.shape != self.shape:
+            raise ValueError(f"mask must have shape {self.shape}; received {m.shape}")
+        if not m.any():
+            raise ValueError("mask selects no cell")
+        return float(self._h[m].mean() / np.log(2.0))
 
     def column_occupancy(self) -> np.ndarray:
         """Probability that each column holds any object, ``1 − ∏_k (1 − p_k)``; shape (nx, ny)."""

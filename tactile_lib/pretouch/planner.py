@@ -23,9 +23,17 @@ already-searched neighbourhoods less attractive. Without ``Q`` the robot would h
 first object it finds (its columns keep ``p_col ≈ 1``). The normaliser of the non-detection
 update does not change the argmax and is omitted.
 
-Baselines: ``uniform`` — a systematic boustrophedon sweep along x, row after row (reversing at the
-end); ``random`` — a uniformly random neighbouring column (a random walk; ``scope="workspace"``
-draws any column instead).
+Baselines (kaboli-ral §VII-B1 compares with a "uniform" and a "random" strategy):
+
+* ``"sweep"`` — our reading of the paper's **uniform** strategy (the regular trajectories of its
+  Fig. 6c): a non-revisiting boustrophedon sweep along x, lanes one row apart (2.67 cm), reversed
+  at the end of the workspace. The paper gives no lane spacing, so ``"sweep_wide"`` runs the same
+  sweep with lanes at the footprint's width, ``2 d_max`` (10 cm = 4 rows): it covers the
+  workspace in a quarter of the moves, but each column is seen only from the cone's edge;
+* ``"random"`` — the paper's **random** strategy: "at each exploration step, the robot randomly
+  selects the next location by following the uniform distribution" — a column drawn uniformly
+  from the whole workspace (``RandomPlanner(scope="workspace")``; ``scope="neighbours"`` is the
+  random walk over the 8 neighbours that earlier versions of this workbook used).
 
 All planners start at column (0, 0), a corner of the grid ("a fixed location corresponding to a
 grid edge").
@@ -39,7 +47,8 @@ import numpy as np
 
 from ..runtime import check_rng
 from .config import PretouchConfig
-from .grid import OccupancyGrid, check_readings
+from .footprint import detection_probability
+from .grid import OccupancyGrid, check_proximity_readings
 
 __all__ = [
     "detection_probability",
@@ -49,38 +58,27 @@ __all__ = [
     "SweepPlanner",
     "RandomPlanner",
     "make_planner",
-    "STRATEGIES",
+    "PLANNERS",
+    "footprint_lane_spacing",
     "ExplorationResult",
-    "explore",
+    "explore_workspace",
 ]
 
-STRATEGIES: tuple[str, ...] = ("active", "uniform", "random")
+#: Planner names understood by :func:`make_planner` ("sweep" stands for the paper's "uniform").
+PLANNERS: tuple[str, ...] = ("active", "sweep", "sweep_wide", "random")
 
 _OFFSETS8 = np.array([(-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1)])
 
 
-def detection_probability(distance_m, p_max: float = 0.9, d_max: float = 0.05, sigma: float = 0.6) -> np.ndarray:
-    """Probability of detecting an object at a horizontal distance from the end effector (kaboli-ral Eq. 3).
+def detection_kernel(config: PretouchConfig) -> np.ndarray:
+    """Eq. 3 for every column offset: ``K[a + nx − 1, b + ny − 1] = P_D`` at offset (a, b) cells.
 
-    ``P_D = P_max · exp(−σ (distance / d_max)²)``.
+    The same :func:`~tactile_lib.pretouch.footprint.detection_probability` that weights the grid
+    update (:func:`~tactile_lib.pretouch.footprint.sensor_footprint`).
 
     Parameters
     ----------
-    distance_m : float or ndarray
-        Distance in the x-y plane, m, >= 0.
-    """
-    d = np.asarray(distance_m, dtype=float)
-    if not np.all(np.isfinite(d)) or np.any(d < 0):
-        raise ValueError("distance_m must be finite and >= 0 (metres)")
-    if not (0 < p_max < 1):
-        raise ValueError(f"p_max must be in (0, 1); received {p_max}")
-    if not (d_max > 0 and sigma > 0):
-        raise ValueError(f"d_max and sigma must be positive; received {d_max}, {sigma}")
-    return p_max * np.exp(-sigma * (d / d_max) ** 2)
-
-
-def detection_kernel(config: PretouchConfig) -> np.ndarray:
-    """Eq. 3 for every column offset: ``K[a + nx − 1, b + ny − 1] = P_D`` at offset (a, b) cells.
+    config : PretouchConfig
 
     Returns
     -------
@@ -149,15 +147,36 @@ class ActivePlanner:
         return cand[int(np.argmax(self.last_scores))]
 
 
+def footprint_lane_spacing(config: PretouchConfig) -> int:
+    """Lane spacing of the wide sweep in rows: the footprint's width ``2 d_max`` over the row
+    pitch, rounded (paper grid: 10 cm / 2.67 cm → 4 rows), at least 1."""
+    return max(1, int(round(2.0 * config.d_max / config.cell_size[1])))
+
+
 class SweepPlanner:
-    """Uniform baseline: a boustrophedon sweep along x, row by row, back and forth."""
+    """Sweep baseline (the paper's "uniform"): a boustrophedon along x, lanes ``lane_spacing`` rows apart.
 
-    name = "uniform"
+    Parameters
+    ----------
+    config : PretouchConfig
+    lane_spacing : int
+        Rows between lanes (1: every row; :func:`footprint_lane_spacing`: the footprint's width).
+        The last row is always a lane. At the end the sweep runs back along the same path.
+    """
 
-    def __init__(self, config: PretouchConfig) -> None:
+    name = "sweep"
+
+    def __init__(self, config: PretouchConfig, lane_spacing: int = 1) -> None:
+        if isinstance(lane_spacing, bool) or not isinstance(lane_spacing, (int, np.integer)) or lane_spacing < 1:
+            raise ValueError(f"lane_spacing must be a positive integer; received {lane_spacing!r}")
         nx, ny = config.grid_shape[:2]
-        rows = [[(i, j) for i in (range(nx) if j % 2 == 0 else range(nx - 1, -1, -1))] for j in range(ny)]
+        lanes = list(range(0, ny, int(lane_spacing)))
+        if lanes[-1] != ny - 1:
+            lanes.append(ny - 1)
+        rows = [[(i, j) for i in (range(nx) if k % 2 == 0 else range(nx - 1, -1, -1))] for k, j in enumerate(lanes)]
         path = np.array([c for r in rows for c in r])
+        self.lane_spacing = int(lane_spacing)
+        self.path = path
         self._cycle = np.concatenate([path, path[::-1][1:-1]]) if len(path) > 1 else path
         self._k = 0
 
@@ -165,16 +184,18 @@ class SweepPlanner:
         """No state to update."""
 
     def next(self, current, grid: OccupancyGrid) -> np.ndarray:
+        """The next column on the sweep path (``current`` and ``grid`` are ignored)."""
         self._k += 1
         return self._cycle[self._k % len(self._cycle)].copy()
 
 
 class RandomPlanner:
-    """Random baseline: a uniformly random neighbour (``scope="neighbours"``) or column (``"workspace"``)."""
+    """Random baseline: a uniformly random column of the workspace (``scope="workspace"``, the
+    paper's §VII-B1) or a uniformly random neighbour (``scope="neighbours"``, a random walk)."""
 
     name = "random"
 
-    def __init__(self, config: PretouchConfig, rng=None, scope: str = "neighbours") -> None:
+    def __init__(self, config: PretouchConfig, rng=None, scope: str = "workspace") -> None:
         if scope not in ("neighbours", "workspace"):
             raise ValueError(f"scope must be 'neighbours' or 'workspace'; received {scope!r}")
         self.nx, self.ny = config.grid_shape[:2]
@@ -185,6 +206,7 @@ class RandomPlanner:
         """No state to update."""
 
     def next(self, current, grid: OccupancyGrid) -> np.ndarray:
+        """A random column (``grid`` is ignored)."""
         if self.scope == "workspace":
             return np.array([self.rng.integers(self.nx), self.rng.integers(self.ny)])
         cand = neighbours(current, (self.nx, self.ny))
@@ -192,17 +214,32 @@ class RandomPlanner:
 
 
 def make_planner(strategy: str, config: PretouchConfig, rng=None):
-    """Planner for ``strategy`` in :data:`STRATEGIES` (``rng`` used by ``random`` only)."""
+    """The planner called ``strategy``.
+
+    Parameters
+    ----------
+    strategy : {"active", "sweep", "sweep_wide", "random"}
+        See :data:`PLANNERS` and the module docstring.
+    config : PretouchConfig
+    rng : None, int or Generator
+        Used by ``"random"`` only.
+
+    Returns
+    -------
+    ActivePlanner, SweepPlanner or RandomPlanner
+    """
     if strategy == "active":
         return ActivePlanner(config)
-    if strategy == "uniform":
+    if strategy == "sweep":
         return SweepPlanner(config)
+    if strategy == "sweep_wide":
+        return SweepPlanner(config, footprint_lane_spacing(config))
     if strategy == "random":
         return RandomPlanner(config, rng)
-    raise ValueError(f"strategy must be one of {', '.join(STRATEGIES)}; received {strategy!r}")
+    raise ValueError(f"strategy must be one of {', '.join(PLANNERS)}; received {strategy!r}")
 
 
-@dataclass
+@dataclass(frozen=True)
 class ExplorationResult:
     """What one exploration run produced.
 
@@ -239,7 +276,7 @@ class ExplorationResult:
         return int(self.columns.shape[0] - 1)
 
 
-def explore(read_sensors, strategy: str = "active", config: PretouchConfig | None = None, *, rng=None,
+def explore_workspace(read_sensors, strategy: str = "active", config: PretouchConfig | None = None, *, rng=None,
             max_moves: int | None = None, snapshot_moves=(), start=(0, 0)) -> ExplorationResult:
     """Explore the workspace: sense, update the grid (Eq. 1), choose the next location, repeat.
 
@@ -249,7 +286,7 @@ def explore(read_sensors, strategy: str = "active", config: PretouchConfig | Non
         ``read_sensors(sensor_xy) -> readings``: ``sensor_xy`` has shape (n_sensors, 2), m, at the
         workspace's top; returns ``n_sensors`` readings in [0, 1]. Simulated (``experiments.pretouch``),
         synthetic (``pretouch.synthetic``) or a real skin.
-    strategy : {"active", "uniform", "random"}
+    strategy : {"active", "sweep", "sweep_wide", "random"}
     config : PretouchConfig, optional
     rng : None, int or Generator
         Used by the ``random`` strategy only (the reader carries its own noise generator).
@@ -260,6 +297,10 @@ def explore(read_sensors, strategy: str = "active", config: PretouchConfig | Non
         Keep a copy of the grid after these moves.
     start : (2,) ints
         Starting column (a grid corner by default).
+
+    Returns
+    -------
+    ExplorationResult
     """
     config = config if config is not None else PretouchConfig()
     if not callable(read_sensors):
@@ -279,7 +320,7 @@ def explore(read_sensors, strategy: str = "active", config: PretouchConfig | Non
             cur = planner.next(cur, grid)
             cols.append(cur.copy())
         xy = config.sensor_positions(cur)
-        z = check_readings(read_sensors(xy), "read_sensors(...)")
+        z = check_proximity_readings(read_sensors(xy), "read_sensors(...)")
         if z.shape[0] != xy.shape[0]:
             raise ValueError(f"read_sensors must return {xy.shape[0]} readings; received {z.shape[0]}")
         grid.update(xy, z)

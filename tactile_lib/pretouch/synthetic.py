@@ -1,7 +1,7 @@
 """A synthetic workspace of boxes on a table, read by the skin's proximity model — pure numpy.
 
 It stands in for the pybullet scene (``tactile_lib.experiments.pretouch``) in tests and quick
-experiments, and is the template for plugging in a real skin: :func:`explore` only needs a
+experiments, and is the template for plugging in a real skin: :func:`explore_workspace` only needs a
 ``read_sensors(sensor_xy) -> readings`` callable.
 """
 
@@ -12,6 +12,7 @@ import numpy as np
 from ..runtime import check_rng
 from .clustering import Box
 from .config import PretouchConfig
+from .footprint import cone_ray_directions
 from .grid import proximity_mean_std
 
 __all__ = ["random_layout", "SyntheticWorkspace", "points_in_boxes"]
@@ -110,9 +111,14 @@ class SyntheticWorkspace:
         Reading noise.
     noise : bool
         False gives the noise-free mean reading.
+    cone : bool
+        True (default): each sensor reads the nearest hit of its ray bundle inside the emission
+        cone (:func:`~tactile_lib.pretouch.footprint.cone_ray_directions`; box tops and the table
+        are hit, box sides are not); False: one straight-down ray.
     """
 
-    def __init__(self, boxes, config: PretouchConfig | None = None, *, rng=None, noise: bool = True) -> None:
+    def __init__(self, boxes, config: PretouchConfig | None = None, *, rng=None, noise: bool = True,
+                 cone: bool = True) -> None:
         self.boxes = list(boxes)
         if not all(isinstance(b, Box) for b in self.boxes):
             raise TypeError("boxes must be a sequence of Box")
@@ -120,9 +126,39 @@ class SyntheticWorkspace:
         self.rng = check_rng(rng)
         self.noise = bool(noise)
         self._tops = np.array([b.centre[2] + b.size[2] / 2 for b in self.boxes])
+        self.cone = bool(cone)
+        self._dirs = cone_ray_directions(self.config) if self.cone else np.array([[0.0, 0.0, -1.0]])
 
     def distances(self, sensor_xy) -> np.ndarray:
-        """Straight-down distance from each sensor (at the workspace top) to the first surface, m."""
+        """Distance from each sensor (at the workspace top) to the nearest surface in its cone, m.
+
+        Parameters
+        ----------
+        sensor_xy : ndarray of shape (n, 2), m
+
+        Returns
+        -------
+        ndarray of shape (n,)
+        """
+        xy = np.asarray(sensor_xy, dtype=float).reshape(-1, 2)
+        if not self.cone:
+            return self._vertical(xy)
+        H = self.config.sensor_height
+        d = self._dirs                                                      # (r, 3)
+        depth_table = H - self.config.origin[2]
+        best = np.full(xy.shape[0], depth_table)                            # the table, along the axis
+        if self.boxes:
+            depth = H - self._tops                                          # (b,)
+            t = depth[None, :] / -d[:, 2, None]                             # (r, b) path length to the top plane
+            pts = xy[:, None, None, :] + t[None, :, :, None] * d[None, :, None, :2]   # (n, r, b, 2)
+            n, r, b = pts.shape[:3]
+            inside = points_in_boxes(pts.reshape(-1, 2), self.boxes).reshape(n, r, b, b)
+            own = inside[..., np.arange(b), np.arange(b)]                   # (n, r, b): point of box k in box k
+            hit = np.where(own, t[None], np.inf).min(axis=(1, 2))
+            best = np.minimum(best, hit)
+        return np.maximum(best, 0.0)
+
+    def _vertical(self, sensor_xy) -> np.ndarray:
         inside = points_in_boxes(sensor_xy, self.boxes)
         top = np.where(inside, self._tops[None, :] if self.boxes else 0.0, self.config.origin[2]).max(
             axis=1, initial=self.config.origin[2])
