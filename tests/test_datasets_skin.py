@@ -56,13 +56,15 @@ def test_simulate_trials_bad_inputs(kwargs, match):
         skin.simulate_trials(**args)
 
 
-@pytest.mark.parametrize("name,n", [("kaboli_ral", 9), ("kaboli_attl", 28)])
-def test_committed_datasets_contract(name, n):
+@pytest.mark.parametrize("name,n,t", [("kaboli_ral", 9, 80), ("kaboli_attl", 28, 20)])
+def test_committed_datasets_contract(name, n, t):
     ds = load_dataset(name)
     assert ds["object_names"].shape == (n,) and ds["object_names"].dtype.kind == "U"
-    assert ds["X_stiffness"].shape == (n, 20, 1)
-    assert ds["X_texture"].shape == (n, 20, 12)
-    assert ds["X_thermal"].shape == (n, 20, 100)
+    assert ds["X_stiffness"].shape == (n, t, 1)
+    assert ds["X_texture"].shape == (n, t, 12)
+    assert ds["X_thermal"].shape == (n, t, 100)
+    if name == "kaboli_ral":
+        assert list(ds["test_trials"]) == list(range(20))
     for key in ("X_stiffness", "X_texture", "X_thermal"):
         assert np.all(np.isfinite(ds[key]))
     if name == "kaboli_attl":
@@ -71,14 +73,17 @@ def test_committed_datasets_contract(name, n):
     assert ds.manifest["seed"] == skin.SEEDS[name]
 
 
-def test_committed_ral_structure():
-    """The papers' qualitative structure in the committed data (kaboli-ral §VII-B2)."""
+def test_committed_ral_foams_read_softer_than_rigid_objects():
+    """Physics, not a paper finding: foams (E ≈ 10–1000 kPa) read a smaller force increase than the
+    rigid objects, whose readings the skin's cover dominates."""
     ds = load_dataset("kaboli_ral")
     names = list(ds["object_names"])
     s = ds["X_stiffness"][..., 0].mean(axis=1)
     i = {k: names.index(k) for k in names}
     assert s[i["soft_sponge"]] < s[i["sponge"]] < s[i["toy_block"]] < min(
         s[j] for k, j in i.items() if k not in ("soft_sponge", "sponge", "toy_block"))
-    # toolbox vs tableware detergent: close in texture activity compared with the spread of all objects
-    a = np.log(ds["X_texture"][..., :3].mean(axis=(1, 2)))
-    assert abs(a[i["toolbox"]] - a[i["tableware_detergent"]]) < 0.2 * np.ptp(a)
+
+    win = skin.raw_windows("kaboli_ral")
+    assert ds["raw_press_force"].shape[2] == win["press"][0] == 340
+    assert ds["raw_static_temperature"].shape[2] == win["static"][0] == 450
+    assert ds["raw_slide_acc"].shape[1] == win["slide"][0] == 3000

@@ -59,15 +59,29 @@ def test_slide_record_and_texture_ordering():
 
 
 def test_static_contact_thermal_ordering_and_windows():
-    cfg = dataclasses.replace(SHORT, static_contact_time=6.0)
+    cfg = dataclasses.replace(SHORT, static_contact_time=6.0, static_lift_time=30.0)
     metal = actions.static_contact(RAL["metal_heart"], rng=4, config=cfg)
     foam = actions.static_contact(RAL["sponge"], rng=4, config=cfg)
     for r in (metal, foam):
-        assert r.temperature.shape == (70, 7) and r.temperature_time.shape == (70,)
+        assert r.temperature.shape == (360, 7) and r.temperature_time.shape == (360,)
         assert r.contact_temperatures().shape == (60, 7)
-        assert r.duration == pytest.approx(r.contact_window[0] + 6.9, abs=0.11)
+        assert r.duration == pytest.approx(r.contact_window[0] + 35.9, abs=0.11)
     drop = lambda r: r.temperature[0].mean() - r.contact_temperatures()[-1].mean()
-    assert drop(metal) > 2 * drop(foam) > 0
+    # a dry foam (e ≈ 44 W·s^½/(m²·K)) barely cools the skin: the skin may still be recovering
+    # from its previous contact (incomplete recovery), so the foam's "drop" can be slightly < 0
+    assert drop(metal) > 1.0 and drop(metal) > 2 * abs(drop(foam))
+
+
+def test_incomplete_recovery_leaves_the_skin_below_its_rest_temperature():
+    from tactile_lib.sim.sensors import ThermalConfig, skin_temperature
+
+    cfg = ThermalConfig(noise_c=0.0, ambient_sd=0.0, self_heating_sd=0.0)
+    # no contact at all: the reading starts below rest and relaxes towards it
+    _, T, info = skin_temperature(1000.0, np.zeros(7), 5.0, 0.0, rng=3, config=cfg)
+    assert np.all(T[0] < info["rest"] + 1e-9) and np.all(T[-1] >= T[0] - 0.04)
+    _, T30, info30 = skin_temperature(1000.0, np.zeros(7), 5.0, 30.0, rng=3, config=cfg)
+    # the residual left after a 30-s rest is at most self_heating · exp(-30 / τ_r)
+    assert info30["rest"] - T30[0].min() <= cfg.self_heating * np.exp(-30.0 / cfg.recovery_tau) + 0.05
 
 
 def test_explore_runs_each_action():

@@ -1,6 +1,8 @@
 """Sensor models of the simulated skin: known answers, orderings, determinism, bad inputs."""
 
 import numpy as np
+
+from tactile_lib.sim.sensors import ThermalConfig
 import pytest
 
 from tactile_lib import skin_spec
@@ -191,7 +193,10 @@ def test_temperature_recovers_while_lifted_and_no_contact_no_change():
     t, T, info = _drop(MATERIALS["steel"].effusivity)
     assert abs(T[-1] - info["rest"]) < 0.2
     _, T0, info0 = _drop(MATERIALS["steel"].effusivity, phi=0.0)
-    np.testing.assert_allclose(T0, info0["rest"], atol=0.05)
+    # without contact the reading stays at rest, up to the residual of the previous contact that
+    # the 30-s rest leaves (incomplete recovery: at most self_heating · exp(-30 s / τ_r) ≈ 0.19 K)
+    cfg = ThermalConfig()
+    np.testing.assert_allclose(T0, info0["rest"], atol=cfg.self_heating * np.exp(-30.0 / cfg.recovery_tau) + 0.06)
     assert t.shape == (450,) and t[1] - t[0] == pytest.approx(0.1)
 
 

@@ -1,5 +1,7 @@
-"""Generators of the chapter-01 skin datasets: ``kaboli_ral`` (9 objects) and ``kaboli_attl``
-(21 prior + 7 new objects), 20 trials of each exploratory action per object (both papers).
+"""Generators of the chapter-01 skin datasets: ``kaboli_ral`` (9 objects, 80 trials of each
+exploratory action per object: the paper's test database of 20 trials per object and action plus
+a pool of 60 fresh training trials, so that no AT-LPP strategy ever runs out) and ``kaboli_attl``
+(21 prior + 7 new objects, 20 trials per object and action, kaboli-attl §5.4).
 
 Every trial is simulated by :mod:`tactile_lib.sim.actions` and reduced to the papers' features by
 :mod:`tactile_lib.features`. Trials run in parallel through
@@ -7,7 +9,7 @@ Every trial is simulated by :mod:`tactile_lib.sim.actions` and reduced to the pa
 running press, slide and static contact with independent child generators), so the files depend
 only on the seed, never on ``n_jobs``.
 
-Arrays (``n`` objects, ``T = 20`` trials)
+Arrays (``n`` objects, ``T`` trials: 80 for kaboli_ral, 20 for kaboli_attl)
 -----------------------------------------
 ``object_names`` (n,) str; ``X_stiffness`` (n, T, 1) N — mean ΔF over the 21 sensors
 (:func:`~tactile_lib.features.stiffness.stiffness_feature`, ``n_average=3``); ``X_texture``
@@ -18,11 +20,13 @@ over the 15-s contact, 50 points each (:func:`~tactile_lib.features.thermal.ther
 ``seeds`` (n, T, 3) int64 — the trial seeds (press, slide, static) to rerun any trial;
 ground truth per object: ``material_stiffness`` (N/m per cell), ``asperity_slope`` (–),
 ``effusivity`` (W·s^½/(m²·K)), ``shape``. Raw series for trials 0 and 1 of every object
-(``RAW_TRIALS``): ``raw_press_time`` (340,) s and ``raw_press_force`` (n, 2, 340, 21) N — the last
-3.4 s of the press record (light contact, 2-mm indentation, 3-s hold), float32;
+(``RAW_TRIALS``); their lengths follow from the action and sensor configs (:func:`raw_windows`):
+``raw_press_time`` (340,) s and ``raw_press_force`` (n, 2, 340, 21) N — the last 3.4 s of the press
+record (0.2 s of light contact, the 2-mm indentation at 1 cm/s, the 3-s hold at 100 Hz), float32;
 ``raw_static_time`` (450,) s and ``raw_static_temperature`` (n, 2, 450, 7) °C — 15 s contact +
 30 s recovery at 10 Hz, float32; trial 0 only: ``raw_slide_time`` (3000,) s and
-``raw_slide_acc`` (n, 3000, 3) m/s² — the centre cell's accelerometer at 1 kHz, float32.
+``raw_slide_acc`` (n, 3000, 3) m/s² — the centre cell's accelerometer over the 3-s slide at 1 kHz,
+float32.
 ``kaboli_attl`` adds ``is_prior`` (n,) bool (21 prior + 7 new), ``paper_number`` (n,) int (1–28),
 ``ratings`` (n,) str (Fig. 4 style) and the §5.5 unrelated prior sets as 0-based index arrays
 ``unrelated_stiffness``, ``unrelated_texture``, ``unrelated_thermal``, ``unrelated_all``.
@@ -38,19 +42,41 @@ import numpy as np
 from ..datasets import save_dataset
 from . import run_repetitions
 
-__all__ = ["N_TRIALS", "RAW_TRIALS", "SEEDS", "simulate_trials", "generate_kaboli_ral", "generate_kaboli_attl",
-           "build_arrays", "main"]
+__all__ = ["N_TRIALS", "N_TRIALS_RAL", "N_TEST_TRIALS", "RAW_TRIALS", "SEEDS", "simulate_trials",
+           "generate_kaboli_ral", "generate_kaboli_attl", "build_arrays", "raw_windows", "main"]
 
-#: Trials per action and object (both papers).
+#: Trials per action and object (kaboli-attl; kaboli-ral's test database).
 N_TRIALS: int = 20
+#: kaboli-ral's test database: 20 trials per object and action (§VII-C), never trained on.
+N_TEST_TRIALS: int = 20
+#: kaboli-ral trials per action and object: the 20 test trials + a pool of 60 fresh training trials.
+N_TRIALS_RAL: int = 80
 #: Trials of every object whose raw series are stored.
 RAW_TRIALS: int = 2
 #: Fixed seeds of the committed datasets.
 SEEDS: dict[str, int] = {"kaboli_ral": 20180101, "kaboli_attl": 20190101}
 
-_PRESS_WINDOW = 340      # samples at 100 Hz
-_STATIC_SAMPLES = 450    # samples at 10 Hz
-_SLIDE_SAMPLES = 3000    # samples at 1 kHz
+#: Light contact kept in the raw press window before the indentation starts, s.
+_PRESS_LEAD_S = 0.2
+
+
+def raw_windows(catalogue: str = "kaboli_ral") -> dict[str, tuple[int, float]]:
+    """Lengths (samples) and rates (Hz) of the stored raw series, from the configs.
+
+    Returns
+    -------
+    dict
+        ``press`` — light-contact lead + indentation + hold at the force rate; ``static`` — contact
+        + recovery at the temperature rate; ``slide`` — the slide at the accelerometer rate.
+    """
+    from ..sim.sensors import AccelerometerConfig, ThermalConfig
+
+    a = _action_config(catalogue)
+    th, acc = ThermalConfig(), AccelerometerConfig()
+    press_s = _PRESS_LEAD_S + a.press_depth / a.press_speed + a.press_record
+    return {"press": (int(round(press_s * a.force_rate)), a.force_rate),
+            "static": (int(round((a.static_contact_time + a.static_lift_time) * th.sample_rate)), th.sample_rate),
+            "slide": (int(round(a.slide_distance / a.slide_speed * acc.sample_rate)), acc.sample_rate)}
 
 
 def _action_config(name: str):
@@ -86,13 +112,15 @@ def _trial(rng, repetition, *, catalogue: str, n_trials: int, raw_trials: int):
         "sim_seconds": rp.duration + rs.duration + rt.duration,
     }
     if i_trial < raw_trials:
-        f = rp.force[-_PRESS_WINDOW:]
-        if f.shape[0] < _PRESS_WINDOW:
-            f = np.vstack([np.repeat(f[:1], _PRESS_WINDOW - f.shape[0], axis=0), f])
+        win = raw_windows(catalogue)
+        n_press, n_static, n_slide = win["press"][0], win["static"][0], win["slide"][0]
+        f = rp.force[-n_press:]
+        if f.shape[0] < n_press:
+            f = np.vstack([np.repeat(f[:1], n_press - f.shape[0], axis=0), f])
         row["raw_press_force"] = f.astype(np.float32)
-        row["raw_static_temperature"] = rt.temperature[:_STATIC_SAMPLES].astype(np.float32)
+        row["raw_static_temperature"] = rt.temperature[:n_static].astype(np.float32)
         if i_trial == 0:
-            row["raw_slide_acc"] = rs.acceleration[:_SLIDE_SAMPLES, 0, :].astype(np.float32)
+            row["raw_slide_acc"] = rs.acceleration[:n_slide, 0, :].astype(np.float32)
     return row
 
 
@@ -161,14 +189,18 @@ def build_arrays(catalogue: str, frame) -> dict[str, np.ndarray]:
     raw = frame[frame["trial"] < RAW_TRIALS] if "raw_press_force" in frame else frame.iloc[:0]
     if len(raw):
         n_raw = int(raw["trial"].max()) + 1
-        out["raw_press_time"] = np.arange(_PRESS_WINDOW) / 100.0
-        out["raw_press_force"] = np.stack(list(raw["raw_press_force"])).reshape(n_obj, n_raw, _PRESS_WINDOW, -1)
-        out["raw_static_time"] = np.arange(_STATIC_SAMPLES) / 10.0
+        win = raw_windows(catalogue)
+        (n_press, r_press), (n_static, r_static), (n_slide, r_slide) = win["press"], win["static"], win["slide"]
+        out["raw_press_time"] = np.arange(n_press) / r_press
+        out["raw_press_force"] = np.stack(list(raw["raw_press_force"])).reshape(n_obj, n_raw, n_press, -1)
+        out["raw_static_time"] = np.arange(n_static) / r_static
         out["raw_static_temperature"] = np.stack(list(raw["raw_static_temperature"])).reshape(
-            n_obj, n_raw, _STATIC_SAMPLES, -1)
+            n_obj, n_raw, n_static, -1)
         t0 = frame[frame["trial"] == 0]
-        out["raw_slide_time"] = np.arange(_SLIDE_SAMPLES) / 1000.0
+        out["raw_slide_time"] = np.arange(n_slide) / r_slide
         out["raw_slide_acc"] = np.stack(list(t0["raw_slide_acc"]))
+    if catalogue == "kaboli_ral":
+        out["test_trials"] = np.arange(min(N_TEST_TRIALS, n_tr), dtype=np.int64)
     if catalogue == "kaboli_attl":
         idx = np.arange(n_obj)
         out["is_prior"] = idx < cat.KABOLI_ATTL_N_PRIOR
@@ -205,9 +237,10 @@ def _generate(name: str, *, rng, n_trials: int, objects, n_jobs: int, folder, pr
     return arrays
 
 
-def generate_kaboli_ral(*, rng: int = SEEDS["kaboli_ral"], n_trials: int = N_TRIALS, objects=None,
+def generate_kaboli_ral(*, rng: int = SEEDS["kaboli_ral"], n_trials: int = N_TRIALS_RAL, objects=None,
                         n_jobs: int = -1, folder=None, progress: bool = True) -> dict[str, np.ndarray]:
-    """Generate and save ``kaboli_ral`` (9 objects × 20 trials × 3 actions); returns the arrays."""
+    """Generate and save ``kaboli_ral`` (9 objects × 80 trials × 3 actions: trials 0–19 are the
+    test database, ``test_trials``); returns the arrays."""
     return _generate("kaboli_ral", rng=rng, n_trials=n_trials, objects=objects, n_jobs=n_jobs, folder=folder,
                      progress=progress)
 

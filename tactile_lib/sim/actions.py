@@ -21,13 +21,27 @@ the 45 s of the static contact are not stepped: the contact state reached after 
 indentation settles is held (no creep), and the temperatures are integrated with the thermal
 model (:func:`~tactile_lib.sim.sensors.skin_temperature`).
 
-Trial-to-trial variation (what makes 20 trials of one object differ): the contact location on
-the object (uniform in a disc of radius ``offset_fraction`` × the smaller footprint side), the
-patch yaw (uniform) and tilt (Gaussian roll and pitch, ``tilt_sd``), the start height, the
-object's local stiffness (log-normal, ``stiffness_sd``), the force sensors' gains
-(``gain_sd``), a new patch of surface texture and rib orientation for every slide, the room
-temperature, the skin's rest temperature and the thermal contact resistance, and all sensor
-noise. Every draw comes from the trial's generator, seeded by ``TrialRecord.seed``.
+Trial-to-trial variation (what makes two trials of one object differ), each from a physical cause
+with its source; every draw comes from the trial's generator, seeded by ``TrialRecord.seed``:
+
+* **where the patch lands** — the robot goes to the object's centre as the pre-touch stage
+  localised it; chapter 02 measures that centroid error at about one grid cell (2–4 cm), so the
+  contact point is drawn Gaussian with ``contact_offset_sd`` = 1 cm per axis, kept inside a disc
+  of ``offset_fraction`` × the smaller footprint side so that the patch stays on every footprint
+  shape of the catalogue; the patch yaw is uniform (the skin is round), roll and pitch Gaussian
+  with ``tilt_sd`` = 0.5° (flange/fixture tolerance);
+* **what it lands on** — the local stiffness varies over the surface (log-normal
+  ``stiffness_sd`` = 0.15: the ±15 % indentation-hardness tolerance foam suppliers quote for one
+  grade, ISO 2439 / ISO 3386 specifications, read as one standard deviation), every slide crosses
+  a new patch of the texture and, for ribbed surfaces, at a new angle;
+* **how it lands** — the light contact stops when the *measured* mean force F_av exceeds
+  f_ε = 0.05 N, so the 21 sensors' noise (σ/√21) enters the stop; the arm's indentation depth
+  carries the UR10's position repeatability, ±0.1 mm (Universal Robots UR10 technical
+  specification), read as ±2σ: ``indentation_sd`` = 0.05 mm on every press, slide and static depth;
+* **the thermal state** (:class:`~tactile_lib.sim.sensors.ThermalConfig`) — room and object
+  temperature, the skin's rest temperature and the incomplete recovery after the 30-s rest;
+* **the sensors** — force gains and noise, accelerometer noise and 10-bit quantisation, the
+  temperature sensor's noise and resolution, each saturating at Table I's range.
 """
 
 from __future__ import annotations
@@ -90,8 +104,20 @@ class ActionConfig:
         the step changes the stiffness feature by < 10 %).
     solver_iterations : int
         pybullet solver iterations per step.
-    offset_fraction, tilt_sd, stiffness_sd, gain_sd : float
-        Trial-to-trial variation (fraction, rad, log-normal σ, σ).
+    contact_offset_sd : float
+        Error of the contact location, m per axis (chapter 02's localisation error, ≈ 1 cell).
+    offset_fraction : float
+        The offset is kept within this fraction of the footprint's smaller side (all 7 cells on
+        the object for every catalogue shape).
+    tilt_sd : float
+        Roll / pitch of the patch, rad (0.5°).
+    stiffness_sd : float
+        Log-normal σ of the local stiffness over the surface (0.15, foam hardness tolerance).
+    gain_sd : float
+        Spread of the force sensors' gains (0.05; the skin's sensors are not individually
+        calibrated in the papers — an assumption, not a datasheet value).
+    indentation_sd : float
+        σ of the commanded indentation depth, m (UR10 repeatability ±0.1 mm read as ±2σ).
     """
 
     light_contact_force: float = 0.05
@@ -110,10 +136,12 @@ class ActionConfig:
     force_rate: float = 100.0
     time_step: float = 0.005
     solver_iterations: int = 20
+    contact_offset_sd: float = 0.01
     offset_fraction: float = 0.08
     tilt_sd: float = math.radians(0.5)
-    stiffness_sd: float = 0.12
+    stiffness_sd: float = 0.15
     gain_sd: float = 0.05
+    indentation_sd: float = 5e-5
 
     def __post_init__(self):
         for name in ("light_contact_force", "press_depth", "press_speed", "press_record", "slide_speed",
@@ -122,7 +150,8 @@ class ActionConfig:
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise ValueError(f"{name} must be a positive number; received {v!r}")
-        for name in ("slide_depth", "static_lift_time", "offset_fraction", "tilt_sd", "stiffness_sd", "gain_sd"):
+        for name in ("slide_depth", "static_lift_time", "offset_fraction", "tilt_sd", "stiffness_sd", "gain_sd",
+                     "contact_offset_sd", "indentation_sd"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
                 raise ValueError(f"{name} must be a non-negative number; received {v!r}")
@@ -252,9 +281,12 @@ class _Scene:
         self.stiffness_factor = factor
         w.call("changeDynamics", self.body, -1, contactStiffness=contact_stiffness(spec.material) * factor,
                contactDamping=spec.material.damping + SKIN_CELL_DAMPING)
-        r = cfg.offset_fraction * min(spec.size[0], spec.size[1]) * math.sqrt(g.uniform())
-        a = g.uniform(0, 2 * math.pi)
-        self.offset = np.array([r * math.cos(a), r * math.sin(a)])
+        off = cfg.contact_offset_sd * g.standard_normal(2)
+        r_max = cfg.offset_fraction * min(spec.size[0], spec.size[1])
+        r = float(np.hypot(*off))
+        self.offset = off * (r_max / r) if r > r_max else off
+        self.depth_error = cfg.indentation_sd * float(g.standard_normal())
+        self.force_noise = sensors.FORCE_NOISE_N / math.sqrt(3 * skin_spec.N_CELLS)
         self.yaw = g.uniform(-math.pi, math.pi)
         self.roll, self.pitch = cfg.tilt_sd * g.standard_normal(2)
         self.orn = w.p.getQuaternionFromEuler([self.roll, self.pitch, self.yaw])
@@ -327,6 +359,7 @@ class _Scene:
         self.place(start_xy)
         t_lc = self.light_contact()
         h_lc = float(self.patch.pose()[0][2] - self.top)
+        depth = max(depth + self.depth_error, 0.0)                 # the arm's repeatability
         self.move((0, 0, -self.cfg.press_speed), depth / self.cfg.press_speed)
         return t_lc, h_lc
 
@@ -342,7 +375,8 @@ class _Scene:
             v = cfg.approach_slow_speed if getattr(self, "_near", False) else cfg.approach_speed
             self.target = self.target - np.array([0, 0, v * dt])
             self.step()
-            if self.mean_force() > cfg.light_contact_force:
+            # F_av as the 21 noisy sensors measure it (σ / √21)
+            if self.mean_force() + self.force_noise * self.g.standard_normal() > cfg.light_contact_force:
                 return self.world.time
         raise RuntimeError(f"no light contact with {self.spec.name} within {max_time} s "
                            "(the patch missed the object)")
@@ -351,7 +385,7 @@ class _Scene:
         s = self.samples
         cell_force = np.asarray(s["cell_force"])
         xy = np.asarray(s["xy"])
-        force = sensors.force_sensor_readings(cell_force, xy, self.g, gains=self.gains)
+        force = sensors.force_sensor_readings(cell_force, xy, self.g, gains=self.gains, noise_n=sensors.FORCE_NOISE_N)
         prox = sensors.proximity_reading(np.minimum(np.asarray(s["dist"]), 0.2), self.g)
         return (np.asarray(s["t"]), np.asarray(s["pos"]), np.asarray(s["orn"]), force, prox, cell_force,
                 np.asarray(s["depth"]))

@@ -4,21 +4,22 @@ Every object is an upright extrusion (a flat top of height ``size[2]`` that the 
 slides on and rests on) of one of five footprints: ``box``, ``cylinder``, ``triangle``, ``cross``
 and ``heart``.
 
-:data:`KABOLI_RAL_OBJECTS` — the nine objects of kaboli-ral §VII-A (glass, metal, cardboard and
-plastic objects with regular and irregular textures; triangular, rectangular, cross and heart
-shapes). Designed so that sponge, soft sponge and toy block differ clearly in stiffness, the
-toolbox and the tableware detergent share a smooth texture, and the six rigid objects share
-almost the same stiffness reading (the skin's cover dominates), which makes pressing the least
-informative action overall (§VII-B2).
+:data:`KABOLI_RAL_OBJECTS` — the nine objects of kaboli-ral §VII-A ("glass, metal, cardboard,
+and plastic objects with regular and irregular textures"; triangular, rectangular, cross and
+heart shapes; sponge, soft sponge, toy block, toolbox, tableware detergent, glass triangle, metal
+heart, cardboard box, plastic cross). Each object is the paper's named material with its
+handbook parameters (:data:`tactile_lib.sim.materials.MATERIALS`, sources there) and sizes and
+surface patterns as such objects have them. No parameter was chosen to make a finding of the
+paper come out: whatever the chapters measure on them (which objects are alike in which
+property, how informative each action is) is a result, reported as such in notebooks 01–04.
 
-:data:`KABOLI_ATTL_OBJECTS` — the 21 prior + 7 new objects of kaboli-attl §5.1. The new objects
-(indices 21–27, the paper's 22–28) honour Fig. 4(b)'s subjective ratings, mapped to quantitative
-levels by :data:`RATING_LEVELS`. The prior objects (paper numbers 1–21 = indices 0–20) are
-designed so that §5.5's deliberately unrelated sets exist: for stiffness paper objects
-{1, 2, 3, 9, 13}, for texture {6, 7, 9, 10, 21}, for thermal conductivity {4, 6, 8, 10, 13} —
-each is unlike every new object in that property (its value lies in a gap between, or outside,
-the new objects' levels), while every other prior object resembles at least one new object in
-that property. The sets are exported 0-based in :data:`KABOLI_ATTL_UNRELATED`.
+:data:`KABOLI_ATTL_OBJECTS` — the 21 prior + 7 new objects of kaboli-attl §5.1. The paper
+describes its new objects only by the subjective ratings of Fig. 4(b); these are mapped to
+quantitative levels by :data:`RATING_LEVELS`. The prior objects' parameters place the paper's
+§5.5 "unrelated" prior sets (stiffness: paper objects {1, 2, 3, 9, 13}; texture {6, 7, 9, 10, 21};
+thermal {4, 6, 8, 10, 13}) where the paper says they are — unlike every new object in that
+property — because that is part of the experiment's set-up as the paper states it, not one of
+its results. The sets are exported 0-based in :data:`KABOLI_ATTL_UNRELATED`.
 """
 
 from __future__ import annotations
@@ -120,33 +121,29 @@ def _var(base: str, **changes) -> Material:
 # --------------------------------------------------------------------------- kaboli-ral (9)
 
 KABOLI_RAL_OBJECTS: tuple[ObjectSpec, ...] = (
-    ObjectSpec("sponge", (0.14, 0.09, 0.045), "box",
-               _var("polyurethane_foam", name="sponge", effusivity_override=300.0),
-               "kitchen sponge: soft open-cell foam, coarse irregular pores; slightly damp, so the water in "
-               "its pores raises its effusivity well above a dry foam's"),
+    ObjectSpec("sponge", (0.14, 0.09, 0.045), "box", _var("polyurethane_foam", name="sponge"),
+               "kitchen sponge: dry open-cell polyurethane foam, coarse irregular pores"),
     ObjectSpec("soft_sponge", (0.15, 0.10, 0.05), "box", _var("polyurethane_foam_soft", name="soft_sponge"),
                "very soft bath sponge: softer and finer-pored than the sponge"),
     ObjectSpec("toy_block", (0.12, 0.12, 0.06), "cross", _var("eva_foam", name="toy_block", density=60.0),
                "cross-shaped EVA-foam toy block: between the sponges and the rigid objects in stiffness"),
     ObjectSpec("toolbox", (0.30, 0.16, 0.12), "box", _var("abs_plastic", name="toolbox"),
                "ABS toolbox lid: rigid, smooth (confusable with the detergent by texture)"),
-    ObjectSpec("tableware_detergent", (0.10, 0.06, 0.20), "box",
-               _var("hdpe_plastic", name="tableware_detergent", stiffness=1.5e5, effusivity_override=1100.0),
-               "liquid-filled HDPE bottle: smooth like the toolbox; the liquid behind the thin wall raises "
-               "its effective effusivity (≈ 1100 vs ≈ 500 W·s^½/(m²·K))"),
+    ObjectSpec("tableware_detergent", (0.10, 0.06, 0.20), "box", _var("hdpe_plastic", name="tableware_detergent"),
+               "HDPE detergent bottle (blow-moulded, smooth); the liquid behind the wall is not modelled"),
     ObjectSpec("glass_triangle", (0.14, 0.12, 0.05), "triangle", _var("glass", name="glass_triangle"),
                "triangular glass block: rigid, very smooth, high effusivity"),
     ObjectSpec("metal_heart", (0.14, 0.13, 0.06), "heart",
                _var("steel", name="metal_heart", texture=(1.5e-6, 1.0e-3, 2.0e-3, 6e-6)),
                "heart-shaped steel tin with a regular embossed pattern (2 mm period): highest effusivity"),
     ObjectSpec("cardboard_box", (0.22, 0.16, 0.10), "box",
-               _var("cardboard", name="cardboard_box", stiffness=1.5e5, texture=(25e-6, 1.5e-3, 4.0e-3, 8e-6)),
-               "corrugated cardboard box, full (its lid rests on the contents): irregular paper fibre "
-               "roughness over the 4-mm flutes"),
+               _var("cardboard", name="cardboard_box", texture=(25e-6, 1.5e-3, 4.0e-3, 8e-6)),
+               "corrugated cardboard box (C-flute, 4 mm pitch): paper-fibre roughness over the flutes"),
     ObjectSpec("plastic_cross", (0.14, 0.14, 0.05), "cross",
                _var("hdpe_plastic", name="plastic_cross", thermal_conductivity=0.35, density=1400.0,
                     specific_heat=1500.0, texture=(3e-6, 1.0e-3, 1.0e-3, 18e-6)),
-               "cross-shaped glass-fibre reinforced nylon part with fine regular ribs (1 mm period)"),
+               "cross-shaped glass-fibre reinforced nylon (PA66-GF30: k 0.35 W/(m·K), ρ 1400 kg/m³, "
+               "c 1500 J/(kg·K), supplier data sheets) with fine regular ribs (1 mm period)"),
 )
 
 # --------------------------------------------------------------------------- kaboli-attl (21 + 7)

@@ -17,8 +17,19 @@ A :class:`Material` bundles what each exploratory action probes (kaboli-ral §IV
   sets the contact temperature of two semi-infinite bodies (``sim.sensors``). ``effusivity``
   may be overridden for composites (a liquid-filled bottle: a thin plastic wall over water).
 
-Values are representative handbook figures (room temperature), chosen so that the papers'
-qualitative structure exists; the design rationale is narrated in ``notebooks/01``.
+Sources of :data:`MATERIALS` (room temperature): thermal conductivity, density and specific heat
+from Incropera & DeWitt, *Fundamentals of Heat and Mass Transfer*, Tables A.1/A.3 (glass, steel,
+aluminium, wood, rubber, cardboard, felt, ceramic), and for the polymers and foams from the
+polymer data handbooks (Mark, *Physical Properties of Polymers Handbook*; Gibson & Ashby,
+*Cellular Solids*, for foams: k ≈ 0.035–0.05 W/(m·K), ρ 25–90 kg/m³). Contact stiffness per cell
+is ``E · A_cell / t`` with Young's moduli from Ashby, *Materials Selection in Mechanical Design*
+(foams 10–200 kPa, EVA foam ≈ 1 MPa, rubber ≈ 2 MPa), capped for rigid solids at the value
+where the skin's cover dominates (so their exact moduli do not matter). Friction against
+silicone and roughness (Rq, correlation length) are typical values of such surfaces (polished
+glass ≈ 0.3 µm, moulded plastic 1–2 µm, paper fibre ≈ 30 µm, open-cell foam ≈ 100 µm; surface
+metrology handbooks, e.g. Whitehouse, *Handbook of Surface Metrology*); they are estimates of
+the named material's class, not measurements of the paper's objects, and none was chosen for a
+result.
 """
 
 from __future__ import annotations

@@ -83,6 +83,10 @@ def proximity_reading(distance_m, rng=None, *, beyond_table: str = "extrapolate"
 
 # --------------------------------------------------------------------------- force
 
+#: Noise of one normal-force sensor, N. Table I gives the range (0–10 N) but no noise figure; 5 mN
+#: (0.05 % of the range) is an assumption of this workbook, stated as such.
+FORCE_NOISE_N: float = 0.005
+
 _SENSOR_XY = skin_spec.force_sensor_offsets()[:, :2]     # (3, 2) triangle around the cell centre
 
 
@@ -116,7 +120,7 @@ def force_sensor_weights(contact_xy) -> np.ndarray:
     return w.reshape(xy.shape[:-1] + (3,))
 
 
-def force_sensor_readings(cell_force, contact_xy, rng=None, *, gains=None, noise_n: float = 0.005,
+def force_sensor_readings(cell_force, contact_xy, rng=None, *, gains=None, noise_n: float = FORCE_NOISE_N,
                           saturation_n: float = skin_spec.FORCE_RANGE_N[1]) -> np.ndarray:
     """Readings of the 21 normal-force sensors from the cells' normal contact forces.
 
@@ -204,9 +208,10 @@ class AccelerometerConfig:
     arm_vibration_frequency : float
         Hz.
     noise_rms : float
-        White sensor noise per axis, m/s².
+        White sensor noise per axis, m/s² (an assumption of this workbook: Table I gives none).
     resolution_bits : int
-        ADC bits over the ±2 g range.
+        ADC bits over Table I's ±2 g range (10 bits, 3.9 mg per LSB, as the BMA250-class
+        accelerometers of this skin's cells; Bosch BMA250 datasheet).
     """
 
     sample_rate: float = 1000.0
@@ -413,12 +418,26 @@ class ThermalConfig:
     The sensor (7 Hz bandwidth, Table I) is first order with ``τ_s = 1 / (2π · 7 Hz)``; readings
     carry white noise ``noise_c`` and are quantised to ``resolution_c``.
 
+    Trial-to-trial variation, with its sources: the room temperature drifts between trials
+    (``ambient_sd`` = 1 K: a thermostat-controlled laboratory over a day of experiments; the
+    ASHRAE 55 comfort band allows ≈ 1.1 K of drift per hour); each object sits at its own
+    temperature near the room's (``object_temperature_sd`` = 0.5 K: objects stored at different
+    places of the room, by a window, on a shelf); the skin is not fully back at rest after the 30-s
+    recovery — the previous contact's drop, up to the whole self-heating excess, decays with
+    ``recovery_tau``, so ``exp(−30 s / τ_r)`` of it remains; the contact resistance spreads
+    log-normally (surface films, dust). The sensor's noise and resolution follow the
+    temperature sensor of the skin's cells (an LM71-class digital sensor, 0.03125 °C per LSB,
+    Texas Instruments LM71 datasheet; the noise figure is an assumption of this workbook), its
+    7-Hz bandwidth and range Table I.
+
     Attributes
     ----------
     ambient : float
         Mean room temperature, °C (each trial draws ±``ambient_sd``).
     ambient_sd : float
         K.
+    object_temperature_sd : float
+        Object temperature minus room temperature, σ, K.
     self_heating : float
         Rest temperature above ambient, K (each trial draws ±``self_heating_sd``).
     self_heating_sd : float
@@ -444,7 +463,8 @@ class ThermalConfig:
     """
 
     ambient: float = 24.0
-    ambient_sd: float = 0.1
+    ambient_sd: float = 1.0
+    object_temperature_sd: float = 0.5
     self_heating: float = 8.0
     self_heating_sd: float = 0.05
     areal_capacity: float = 2250.0
@@ -454,7 +474,7 @@ class ThermalConfig:
     bandwidth: float = skin_spec.BANDWIDTH_HZ["temperature"]
     sample_rate: float = 10.0
     noise_c: float = 0.02
-    resolution_c: float = 0.01
+    resolution_c: float = 0.03125
     integration_step: float = 0.01
 
     def __post_init__(self):
@@ -507,7 +527,7 @@ def skin_temperature(effusivity: float, contact_fraction, contact_time: float, l
     g = check_rng(rng)
     amb = cfg.ambient + cfg.ambient_sd * g.standard_normal()
     rest = amb + cfg.self_heating + cfg.self_heating_sd * g.standard_normal()
-    t_obj = amb + 0.1 * g.standard_normal()
+    t_obj = amb + cfg.object_temperature_sd * g.standard_normal()
     rc = cfg.contact_resistance * np.exp(cfg.contact_resistance_sd * g.standard_normal())
     dt = cfg.integration_step
     n_c = int(round(contact_time / dt))
@@ -522,7 +542,9 @@ def skin_temperature(effusivity: float, contact_fraction, contact_time: float, l
     # T_{i+1} = target_i + (T_i - target_i) decay_i, solved in closed form with cumulative sums:
     # T_n = e^{-L_n} (T_0 + sum_{k<n} target_k (1 - decay_k) e^{L_{k+1}}),  L_n = sum_{k<n} a_k dt
     L = np.vstack([np.zeros((1, phi.size)), np.cumsum(a * dt, axis=0)])          # (n + 1, cells)
-    T0 = rest + 0.03 * g.standard_normal(phi.size)      # residual of the previous recovery
+    # incomplete recovery: a part of the previous contact's drop (at most the self-heating
+    # excess) is left after the rest of lift_time seconds
+    T0 = rest - g.uniform(0.0, cfg.self_heating) * np.exp(-lift_time / cfg.recovery_tau) * np.ones(phi.size)
     acc = np.vstack([np.zeros((1, phi.size)), np.cumsum(target * (1 - decay) * np.exp(L[1:]), axis=0)])
     temp = np.exp(-L) * (T0[None, :] + acc)
     # first-order sensor, exact discretisation
