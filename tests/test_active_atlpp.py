@@ -162,3 +162,43 @@ def test_sklearn_contract():
     with pytest.raises(AttributeError, match="not fitted"):
         learner.query()
     assert uniform_sampling.__name__ == "uniform_sampling"
+
+
+def test_competence_sampling_greedy_and_exploration():
+    from tactile_lib.active import competence_sampling
+
+    class L:
+        competence_ = np.array([[0.1, 0.9], [0.5, 0.2]])
+
+    cand = np.array([[0, 0], [0, 1], [1, 0], [1, 1]])
+    # epsilon = 0: always the largest Psi (object 0, property 1)
+    for seed in range(5):
+        idx, sc = competence_sampling(L, cand, rng=seed, epsilon=0.0)
+        assert idx[0] == 1
+        np.testing.assert_allclose(sc, [0.1, 0.9, 0.5, 0.2])
+    # epsilon = 1: uniform over candidates
+    picks = [competence_sampling(L, cand, rng=s, epsilon=1.0)[0][0] for s in range(400)]
+    assert set(picks) == {0, 1, 2, 3} and abs(np.mean(np.array(picks) == 1) - 0.25) < 0.08
+    with pytest.raises(ValueError, match="epsilon"):
+        competence_sampling(L, cand, rng=0, epsilon=1.5)
+
+
+def test_step_schedule_reselects_every_property_at_the_same_steps():
+    from tactile_lib.active import make_property_blobs
+
+    f = make_property_blobs(4, 12, {"a": (2, 3.0), "b": (2, 3.0)}, rng=3)
+    X0 = {k: f[k][:, 0] for k in f}
+    y0 = {k: np.arange(4) for k in f}
+    learner = ATLPP(strategy="uniform", reselect_every=4, reselect_on="step", random_state=0).fit(X0, y0)
+    hp0 = dict(learner.hyperparameters_)
+    assert set(hp0) == {"a", "b"}
+    seen = []
+    for step in range(1, 9):
+        q = learner.query()
+        learner.teach(q.object, q.property, f[q.property][q.object_index, step])
+        seen.append(dict(learner.hyperparameters_))
+    # between re-selections (steps 1-3, 5-7) nothing changes; the schedule is the learner's step count
+    assert seen[0] == seen[1] == seen[2] == hp0
+    assert seen[4] == seen[5] == seen[6] == seen[3]
+    with pytest.raises(ValueError, match="reselect_on"):
+        ATLPP(reselect_on="sometimes").fit(X0, y0)

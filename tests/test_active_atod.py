@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from tactile_lib.experiments.active import discrimination_curves
 from tactile_lib.active.atod import (ATOD, bayes_update, expected_confusion,
-                                     similarity_matrix)
+                                     object_similarity)
 from tactile_lib.active.gp import OneVsAllGPC
 from tactile_lib.active.synthetic import make_property_blobs
 
@@ -22,14 +22,14 @@ def _train(features, n=5):
 def test_similarity_rows_are_well_formed():
     f = make_property_blobs(5, 6, {"s": (2, 1.0)}, rng=0)
     X, y = _train(f)
-    S = similarity_matrix(OneVsAllGPC().fit(X["s"], y["s"]), X["s"], y["s"])
+    S = object_similarity(OneVsAllGPC().fit(X["s"], y["s"]), X["s"], y["s"])
     assert S.shape == (5, 5)
     assert np.all(S >= 0) and np.all(S <= 1)
     np.testing.assert_allclose(S.sum(1), 1.0, atol=1e-12)
     # each object resembles itself most under a model trained on it
     assert np.all(np.argmax(S, axis=1) == np.arange(5))
     with pytest.raises(ValueError, match="every object"):
-        similarity_matrix(OneVsAllGPC().fit(X["s"], y["s"]), X["s"][:5], y["s"][:5])
+        object_similarity(OneVsAllGPC().fit(X["s"], y["s"]), X["s"][:5], y["s"][:5])
 
 
 def test_expected_confusion_known_answers():
@@ -66,8 +66,9 @@ def test_decisive_observation_moves_map_and_best_action_comes_first():
     X, y = _train(f)
     od = ATOD(max_actions=3).fit(X, y)
     assert np.diag(od.similarity_["decisive"]).min() > np.diag(od.similarity_["noise"]).max()
-    prop, scores = od.query()
-    assert prop == "decisive" and scores[1] < scores[0]
+    q = od.query()
+    prop, scores = q.property, q.scores
+    assert prop == "decisive" and scores[1] < scores[0] and q.property_index == 1
     od.teach("decisive", f["decisive"][4, 7])          # a held-out trial of object 4
     assert od.map_ == 4 and od.posterior_.max() > 0.3
     np.testing.assert_allclose(od.posterior_.sum(), 1.0)
@@ -112,3 +113,61 @@ def test_atod_bad_inputs():
         od.reset(prior=[1.0, 0.0])
     with pytest.raises(ValueError, match="lacks properties"):
         ATOD(models={}).fit(X, y)
+
+
+class _FixedModel:
+    """A stand-in observation model whose posterior is fixed (for hand-computed cases)."""
+
+    def __init__(self, p):
+        self.classes_ = np.array([0, 1])
+        self._p = np.asarray(p, float)
+
+    def predict_proba(self, X):
+        return np.tile(self._p, (np.atleast_2d(X).shape[0], 1))
+
+
+def test_atod_update_uses_the_likelihood_and_the_prior_separately_hand_case():
+    """Eq. 6–7's Bayes step by hand: the model says p_GPC = (0.6, 0.4) after training on three
+    samples of object 0 and one of object 1 (π = (0.75, 0.25)). Likelihood ∝ p_GPC / π = (0.8, 1.6);
+    with a uniform prior the posterior is (1/3, 2/3) — not (0.6, 0.4), which is what multiplying the
+    GPC's posterior in as a likelihood would give."""
+    X = {"s": np.zeros((4, 1))}
+    y = {"s": np.array([0, 0, 0, 1])}
+    od = ATOD(models={"s": _FixedModel([0.6, 0.4])}).fit(X, y)
+    np.testing.assert_allclose(od.class_prior_["s"], [0.75, 0.25])
+    od.teach("s", [0.0])
+    np.testing.assert_allclose(od.posterior_, [1 / 3, 2 / 3])
+    # the discrimination prior enters separately: p(c) = (0.8, 0.2) → (0.64, 0.32) / 0.96
+    od.reset(prior=[0.8, 0.2]).teach("s", [0.0])
+    np.testing.assert_allclose(od.posterior_, [2 / 3, 1 / 3])
+    # a second observation multiplies the likelihood in again: (1/3·0.8, 2/3·1.6) → (0.2, 0.8)
+    od.reset().teach("s", [0.0]).teach("s", [0.0])
+    np.testing.assert_allclose(od.posterior_, [0.2, 0.8])
+
+
+def test_likelihood_from_posterior_hand_case_and_bad_input():
+    from tactile_lib.active import likelihood_from_posterior
+
+    np.testing.assert_allclose(likelihood_from_posterior([0.6, 0.4], [0.75, 0.25]), [1 / 3, 2 / 3])
+    with pytest.raises(ValueError, match="class_prior"):
+        likelihood_from_posterior([0.6, 0.4], [1.0, 0.0])
+
+
+def test_min_confusion_gamma_discount_hand_case():
+    """Eq. 7: E(J)^γ with γ = 1/(n + 1). Action 0 has E = 0.25, action 1 E = 0.36. Unused, action 0
+    wins (0.25 < 0.36); used once, its score is 0.25^(1/2) = 0.5 > 0.36 and action 1 wins."""
+    from tactile_lib.active import min_confusion_action
+
+    class D:
+        posterior_ = np.array([0.5, 0.5])
+        # similarities giving J = 0.25 and 0.36 for both objects: s = [[1-a, a], [a, 1-a]]
+        similarity_stack_ = np.stack([[[0.75, 0.25], [0.25, 0.75]], [[0.64, 0.36], [0.36, 0.64]]])
+        counts_ = np.array([0, 0])
+
+    idx, sc = min_confusion_action(D, np.array([0, 1]))
+    np.testing.assert_allclose(sc, [0.25, 0.36])
+    assert idx[0] == 0
+    D.counts_ = np.array([1, 0])
+    idx, sc = min_confusion_action(D, np.array([0, 1]))
+    np.testing.assert_allclose(sc, [0.5, 0.36])
+    assert idx[0] == 1

@@ -173,3 +173,12 @@ def test_zero_reading_is_censored_evidence_for_the_far_surface():
     for _ in range(10):
         g.update(xy, np.zeros(7))
     assert g.p[2, 2].max() < 0.5
+
+
+def test_binary_entropy_is_in_nats():
+    from tactile_lib.pretouch import binary_entropy
+
+    np.testing.assert_allclose(binary_entropy([0.0, 0.5, 1.0]), [0.0, np.log(2.0), 0.0])
+    p = 0.2
+    assert binary_entropy(p) == pytest.approx(-(p * np.log(p) + (1 - p) * np.log(1 - p)))
+    assert normalised_entropy(np.full((2, 2, 2), 0.5)) == pytest.approx(1.0)

@@ -12,18 +12,18 @@ from tactile_lib.recording import skin as rs
 from tactile_lib.viz import skin as vz
 
 
-def test_similarity_matrix_known_answers():
+def test_feature_similarity_known_answers():
     g = np.random.default_rng(0)
     X = np.concatenate([g.normal(0, 0.01, (1, 5, 2)), g.normal(10, 0.01, (1, 5, 2))])
-    np.testing.assert_allclose(vz.similarity_matrix(X), np.eye(2))
+    np.testing.assert_allclose(vz.feature_similarity(X), np.eye(2))
     same = g.normal(0, 1, (3, 50, 2))                      # indistinguishable objects
-    M = vz.similarity_matrix(same)
+    M = vz.feature_similarity(same)
     np.testing.assert_allclose(M.sum(axis=1), 1.0)
     assert np.trace(M) / 3 < 0.6
     with pytest.raises(ValueError, match="X"):
-        vz.similarity_matrix(np.zeros((3, 1, 2)))
+        vz.feature_similarity(np.zeros((3, 1, 2)))
     with pytest.raises(ValueError, match="finite"):
-        vz.similarity_matrix(np.full((2, 3, 1), np.nan))
+        vz.feature_similarity(np.full((2, 3, 1), np.nan))
 
 
 def test_plot_helpers_return_figures():

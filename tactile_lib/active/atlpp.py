@@ -35,14 +35,15 @@ import numpy as np
 from sklearn.base import BaseEstimator
 
 from ..runtime import check_rng
-from .gp import OneVsAllGPC, check_features, shannon_entropy
+from .calibrated import PROBABILITY_MODELS, make_probability_model
+from .gp import check_features, shannon_entropy
 
 __all__ = [
     "competence_matrix",
     "competence_sampling",
     "uniform_sampling",
     "random_sampling",
-    "STRATEGIES",
+    "QUERY_STRATEGIES",
     "PairQuery",
     "ATLPP",
     "TrialOracle",
@@ -157,11 +158,13 @@ def random_sampling(learner: "ATLPP", candidates: np.ndarray, *, rng, **_):
 
 
 #: strategy name -> query strategy function.
-STRATEGIES: dict[str, Callable] = {
+QUERY_STRATEGIES: dict[str, Callable] = {
     "competence": competence_sampling,
     "uniform": uniform_sampling,
     "random": random_sampling,
 }
+#: Former name of :data:`QUERY_STRATEGIES`, kept for existing callers.
+STRATEGIES = QUERY_STRATEGIES
 
 
 @dataclass(frozen=True)
@@ -195,9 +198,18 @@ class ATLPP(BaseEstimator):
     epsilon : float in [0, 1]
         Exploration rate ε_α of Eq. 5 (the paper gives no value; 0.1 here).
     reselect_every : int
-        Re-select a property's GP hyperparameters (marginal-likelihood grid) after this many new
-        samples of that property; in between the model is refitted with the previous
-        hyperparameters (cheap). ``1`` re-selects at every step.
+        Re-select GP hyperparameters (marginal-likelihood grid) every this many samples; in between
+        a model is refitted with the previous hyperparameters (cheap). ``1`` re-selects at every step.
+    reselect_on : {"property", "step"}
+        ``"property"`` (default, as before): a property is re-selected after ``reselect_every`` new
+        samples *of that property* — so different strategies re-select at different steps.
+        ``"step"``: every property is re-selected together at learner steps ``reselect_every``,
+        ``2 · reselect_every``, … and otherwise keeps its hyperparameters (the initial fit's
+        included) — the same schedule for every strategy, so learning curves compare strategies,
+        not hyperparameter updates (chapter 03's protocol).
+    probability : {"eq4", "calibrated"}
+        ``"eq4"``: :class:`~tactile_lib.active.gp.OneVsAllGPC`, the one-vs-all normalisation of
+        Eq. 4 as printed; ``"calibrated"``: :class:`~tactile_lib.active.calibrated.CalibratedOneVsAllGPC`.
     tol : float
         Smallest decrease of the mean competence (nats) that counts as an improvement.
     patience : int
@@ -226,7 +238,10 @@ class ATLPP(BaseEstimator):
     """
 
     def __init__(self, strategy="competence", epsilon=0.1, reselect_every=10, tol=1e-3, patience=10,
-                 gp_params=None, property_gp_params=None, random_state=None):
+                 gp_params=None, property_gp_params=None, random_state=None, reselect_on="property",
+                 probability="eq4"):
+        self.reselect_on = reselect_on
+        self.probability = probability
         self.strategy = strategy
         self.epsilon = epsilon
         self.reselect_every = reselect_every
@@ -240,9 +255,10 @@ class ATLPP(BaseEstimator):
     def _strategy_fn(self) -> Callable:
         if callable(self.strategy):
             return self.strategy
-        if self.strategy not in STRATEGIES:
-            raise ValueError(f"strategy must be one of {sorted(STRATEGIES)} or a callable; received {self.strategy!r}")
-        return STRATEGIES[self.strategy]
+        if self.strategy not in QUERY_STRATEGIES:
+            raise ValueError(f"strategy must be one of {sorted(QUERY_STRATEGIES)} or a callable; "
+                             f"received {self.strategy!r}")
+        return QUERY_STRATEGIES[self.strategy]
 
     def _fit_property(self, k: str, reselect: bool) -> None:
         params = dict(self.gp_params or {})
@@ -250,8 +266,12 @@ class ATLPP(BaseEstimator):
         hp = self.hyperparameters_.get(k)
         if hp is not None and not reselect:
             params.update(amplitude=hp[0], length_scale=hp[1])
-        model = OneVsAllGPC(**params).fit(self.X_[k], self.y_[k])
-        if getattr(model, "selected_", False):
+        model = make_probability_model(self.probability, **params).fit(self.X_[k], self.y_[k])
+        if self.reselect_on == "step":
+            # fixed schedule: whatever this fit used (grid choice or fallback) is kept until the next
+            self.hyperparameters_[k] = (model.amplitude_, model.length_scale_)
+            self._since_select[k] = 0
+        elif getattr(model, "selected_", False):
             # selected on the marginal-likelihood grid: reuse until reselect_every new samples
             self.hyperparameters_[k] = (model.amplitude_, model.length_scale_)
             self._since_select[k] = 0
@@ -292,6 +312,10 @@ class ATLPP(BaseEstimator):
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
                 raise ValueError(f"{name} must be a positive integer; received {v!r}")
         self._strategy_fn()
+        if self.reselect_on not in ("property", "step"):
+            raise ValueError(f"reselect_on must be 'property' or 'step'; received {self.reselect_on!r}")
+        if self.probability not in PROBABILITY_MODELS:
+            raise ValueError(f"probability must be one of {PROBABILITY_MODELS}; received {self.probability!r}")
         self.properties_ = tuple(X)
         self.X_, self.y_ = {}, {}
         for k in self.properties_:
@@ -375,10 +399,17 @@ class ATLPP(BaseEstimator):
         self.X_[prop] = np.vstack([self.X_[prop], xa])
         self.y_[prop] = np.concatenate([self.y_[prop], np.asarray([obj] * xa.shape[0])])
         self._since_select[prop] = self._since_select.get(prop, 0) + xa.shape[0]
-        self._fit_property(prop, reselect=self._since_select[prop] >= self.reselect_every)
+        self.n_steps_ += 1
+        if self.reselect_on == "step":
+            if self.n_steps_ % self.reselect_every == 0:
+                for k in self.properties_:
+                    self._fit_property(k, reselect=True)
+            else:
+                self._fit_property(prop, reselect=False)
+        else:
+            self._fit_property(prop, reselect=self._since_select[prop] >= self.reselect_every)
         ci = int(np.searchsorted(self.classes_, obj))
         self.n_samples_[ci, self.properties_.index(prop)] += xa.shape[0]
-        self.n_steps_ += 1
         self._update_competence()
         return self
 

@@ -8,8 +8,12 @@ exploratory actions a_k (pressing → stiffness, sliding → texture, static con
       s^k_ij = 1 / N^k_ci * sum_{t in T^k_ci} p(c_j | t)
 
 * after each action the posterior is updated, p(c | z) ∝ p(z | c) p(c), starting from a uniform
-  prior; the GPC's p(c | z) stands in for the likelihood p(z | c) (they are proportional for
-  the balanced training sets AT-LPP starts from);
+  prior. The GPC gives the *posterior* p_GPC(c | z) of its own training set, whose class
+  frequencies π_c are its implicit prior; Bayes' rule turns it into the likelihood,
+  p(z | c) ∝ p_GPC(c | z) / π_c (:func:`likelihood_from_posterior`), and the discrimination
+  prior p(c) enters separately. After AT-LPP the training sets are unbalanced (the learner asks
+  for more samples of hard objects), so dividing by π_c matters: multiplying p_GPC in as if it
+  were the likelihood counts the training frequencies once per action;
 * the next action minimises the expected confusion (Eq. 7)::
 
       J_{ci,ak} = sum_{j != i} p(c_j|z) s^k_ij / sum_j p(c_j|z) s^k_ij
@@ -35,7 +39,9 @@ from ..runtime import check_rng
 from .gp import OneVsAllGPC, check_features
 
 __all__ = [
-    "similarity_matrix",
+    "object_similarity",
+    "likelihood_from_posterior",
+    "ActionQuery",
     "expected_confusion",
     "min_confusion_action",
     "random_action",
@@ -46,8 +52,11 @@ __all__ = [
 ]
 
 
-def similarity_matrix(model, X, y) -> np.ndarray:
+def object_similarity(model, X, y) -> np.ndarray:
     """Object similarity s^k_ij of one property (kaboli-ral Eq. 6).
+
+    (Not to be confused with :func:`tactile_lib.viz.skin.feature_similarity`, a 1-NN feature-space
+    similarity for plotting.)
 
     Parameters
     ----------
@@ -100,8 +109,28 @@ def expected_confusion(posterior, similarity) -> np.ndarray:
 
 
 def min_confusion_action(discriminator: "ATOD", candidates: np.ndarray, *, rng=None):
-    """Eq. 7 action choice: scores E(J_ak)^{gamma_k}, gamma_k = 1/(n_k + 1); the lowest wins
-    (ties: the earliest). Returns (indices (1,), scores (n_candidates,))."""
+    """Eq. 7's action choice: the candidate of least discounted expected confusion.
+
+    ``score_k = E(J_ak)^{γ_k}`` with ``γ_k = 1 / (n_k + 1)`` (``n_k``: times action k was applied in
+    this episode; the paper's γ ∝ 1/n_k, shifted so that an unused action has γ = 1). As
+    E(J) ∈ [0, 1], a smaller γ raises the score towards 1 and discourages repeating an action.
+
+    Parameters
+    ----------
+    discriminator : ATOD
+        Fitted, with ``posterior_`` (n_classes,), ``similarity_stack_`` (n_actions, C, C) and
+        ``counts_`` (n_actions,).
+    candidates : ndarray of shape (n_candidates,) of int
+        Indices of the available actions.
+    rng : ignored (a deterministic strategy; ties go to the earliest candidate)
+
+    Returns
+    -------
+    indices : ndarray of shape (1,)
+        Position in ``candidates`` of the chosen action.
+    scores : ndarray of shape (n_candidates,)
+        The discounted scores (lower is better).
+    """
     E = expected_confusion(discriminator.posterior_, discriminator.similarity_stack_[candidates])
     gamma = 1.0 / (discriminator.counts_[candidates] + 1.0)
     scores = E ** gamma
@@ -112,6 +141,56 @@ def random_action(discriminator: "ATOD", candidates: np.ndarray, *, rng):
     """Random baseline: a uniformly random action (scores all zero)."""
     rng = check_rng(rng)
     return np.array([int(rng.integers(len(candidates)))]), np.zeros(len(candidates))
+
+
+def likelihood_from_posterior(posterior, class_prior) -> np.ndarray:
+    """p(z | c) up to a constant from a classifier's posterior and its training class prior.
+
+    Bayes' rule: ``p(z | c) = p(c | z) p(z) / π_c ∝ p(c | z) / π_c`` (kaboli-ral §VI-A uses
+    p(z | c) as the likelihood).
+
+    Parameters
+    ----------
+    posterior : ndarray of shape (n_classes,)
+        ``p_GPC(c | z)``.
+    class_prior : ndarray of shape (n_classes,)
+        ``π_c``, the class frequencies of the classifier's training set (> 0).
+
+    Returns
+    -------
+    ndarray of shape (n_classes,)
+        The likelihood normalised to sum to 1 (only ratios matter in :func:`bayes_update`).
+    """
+    p = np.asarray(posterior, float)
+    pi = np.asarray(class_prior, float)
+    if p.ndim != 1 or pi.shape != p.shape:
+        raise ValueError(f"posterior and class_prior must be 1-D of equal length; received {p.shape} and {pi.shape}")
+    if not (np.all(np.isfinite(p)) and np.all(np.isfinite(pi))) or np.any(p < 0) or np.any(pi <= 0):
+        raise ValueError("posterior must be finite and >= 0, class_prior finite and > 0")
+    lik = p / pi
+    z = lik.sum()
+    if z <= 0:
+        raise ValueError("posterior is zero for every class")
+    return lik / z
+
+
+@dataclass(frozen=True)
+class ActionQuery:
+    """The exploratory action a discrimination strategy chose (cf. :class:`~.atlpp.PairQuery`).
+
+    Attributes
+    ----------
+    property : str
+        The property (action) to apply.
+    property_index : int
+        Its position in ``ATOD.properties_``.
+    scores : ndarray of shape (n_properties,)
+        The strategy's scores (NaN where unavailable).
+    """
+
+    property: str
+    property_index: int
+    scores: np.ndarray
 
 
 #: strategy name -> action selection function.
@@ -191,6 +270,8 @@ class ATOD(BaseEstimator):
     models_ : dict property -> model
     similarity_ : dict property -> ndarray (n_classes, n_classes), Eq. 6
     similarity_stack_ : ndarray (n_properties, n_classes, n_classes)
+    class_prior_ : dict property -> ndarray (n_classes,), the training class frequencies π_c of
+        each model (to turn its posterior into the likelihood p(z | c))
     posterior_ : ndarray (n_classes,), the current episode's p(c | z)
     counts_ : ndarray (n_properties,) of int, n_k in the current episode
     """
@@ -241,7 +322,12 @@ class ATOD(BaseEstimator):
             if c.shape != classes[0].shape or np.any(c != classes[0]):
                 raise ValueError(f"the model of {k!r} knows other objects than that of {self.properties_[0]!r}")
         self.classes_ = classes[0]
-        self.similarity_ = {k: similarity_matrix(self.models_[k], X[k], y[k]) for k in self.properties_}
+        self.similarity_ = {k: object_similarity(self.models_[k], X[k], y[k]) for k in self.properties_}
+        self.class_prior_ = {}
+        for k in self.properties_:
+            idx = np.searchsorted(self.classes_, np.asarray(y[k]))
+            counts = np.bincount(idx, minlength=self.classes_.size).astype(float)
+            self.class_prior_[k] = counts / counts.sum()
         self.similarity_stack_ = np.stack([self.similarity_[k] for k in self.properties_])
         self.rng_ = check_rng(self.random_state)
         self.reset()
@@ -261,8 +347,19 @@ class ATOD(BaseEstimator):
         self.n_actions_ = 0
         return self
 
-    def query(self, available=None) -> tuple[str, np.ndarray]:
-        """Next action (property name) and the scores of all properties (NaN where unavailable)."""
+    def query(self, available=None) -> ActionQuery:
+        """Choose the next action with the discriminator's strategy.
+
+        Parameters
+        ----------
+        available : ndarray of bool (n_properties,), optional
+            Actions that can still be applied (all by default).
+
+        Returns
+        -------
+        ActionQuery
+            The property and the scores of all properties (NaN where unavailable).
+        """
         if not hasattr(self, "posterior_"):
             raise AttributeError("this ATOD is not fitted yet; call fit(X, y) first")
         mask = np.ones(len(self.properties_), bool) if available is None else np.asarray(available, bool)
@@ -274,16 +371,25 @@ class ATOD(BaseEstimator):
         idx, scores = self._strategy_fn()(self, cand, rng=self.rng_)
         full = np.full(len(self.properties_), np.nan)
         full[cand] = scores
-        return self.properties_[int(cand[int(np.asarray(idx).ravel()[0])])], full
+        k = int(cand[int(np.asarray(idx).ravel()[0])])
+        return ActionQuery(self.properties_[k], k, full)
 
     def teach(self, prop: str, z) -> "ATOD":
-        """Update the posterior with observation ``z`` (d_prop,) of action ``prop``."""
+        """Update the posterior with observation ``z`` (d_prop,) of action ``prop`` (Eq. 6–7's Bayes step).
+
+        ``p(c | z) ∝ p(z | c) p(c)`` with the likelihood from the model's posterior divided by its
+        training class frequencies (:func:`likelihood_from_posterior`).
+
+        Returns
+        -------
+        self
+        """
         if prop not in self.properties_:
             raise ValueError(f"prop must be one of {self.properties_}; received {prop!r}")
         z = check_features("z", np.atleast_2d(np.asarray(z, float)))
         if z.shape[0] != 1:
             raise ValueError(f"z must be one observation (d,); received shape {z.shape}")
-        lik = self.models_[prop].predict_proba(z)[0]
+        lik = likelihood_from_posterior(self.models_[prop].predict_proba(z)[0], self.class_prior_[prop])
         self.posterior_ = bayes_update(self.posterior_, lik)
         self.counts_[self.properties_.index(prop)] += 1
         self.n_actions_ += 1
@@ -312,9 +418,9 @@ class ATOD(BaseEstimator):
         self.reset(prior)
         posts, actions, scores = [self.posterior_.copy()], [], []
         while not self.done():
-            prop, sc = self.query(None if available is None else available())
-            self.teach(prop, observe(prop))
+            q = self.query(None if available is None else available())
+            self.teach(q.property, observe(q.property))
             posts.append(self.posterior_.copy())
-            actions.append(prop)
-            scores.append(sc)
+            actions.append(q.property)
+            scores.append(q.scores)
         return Episode(actions, np.array(posts), self.classes_, scores)

@@ -13,7 +13,7 @@ __all__ = [
     "plot_proximity_model",
     "plot_series_by_object",
     "plot_vibration",
-    "similarity_matrix",
+    "feature_similarity",
     "plot_similarity",
     "plot_feature_scatter",
 ]
@@ -124,9 +124,13 @@ def plot_vibration(acc: dict, sample_rate: float, *, axis: int = 2):
     return fig
 
 
-def similarity_matrix(X, *, standardize: bool = True) -> np.ndarray:
-    """How confusable objects are by one property: 1-nearest-neighbour confusion (leave-one-out),
-    rows normalised to 1.
+def feature_similarity(X, *, standardize: bool = True) -> np.ndarray:
+    """How confusable objects are by one property: the leave-one-out 1-nearest-neighbour confusion
+    matrix, rows normalised to 1.
+
+    ``cross_val_predict(KNeighborsClassifier(1), LeaveOneOut())`` then
+    ``confusion_matrix(normalize="true")`` (scikit-learn). Not Eq. 6's object similarity of AT-OD
+    (:func:`tactile_lib.active.atod.object_similarity`), which uses the learned GP models.
 
     Parameters
     ----------
@@ -138,8 +142,13 @@ def similarity_matrix(X, *, standardize: bool = True) -> np.ndarray:
     Returns
     -------
     ndarray of shape (n_objects, n_objects)
-        Entry (i, j): share of object i's trials whose nearest other trial belongs to object j.
+        Entry (i, j): share of object i's trials whose nearest other trial belongs to object j;
+        the mean of the diagonal is the 1-NN accuracy.
     """
+    from sklearn.metrics import confusion_matrix
+    from sklearn.model_selection import LeaveOneOut, cross_val_predict
+    from sklearn.neighbors import KNeighborsClassifier
+
     X = np.asarray(X, dtype=float)
     if X.ndim != 3 or X.shape[1] < 2:
         raise ValueError(f"X must have shape (n_objects, n_trials >= 2, n_features); received {X.shape}")
@@ -151,16 +160,13 @@ def similarity_matrix(X, *, standardize: bool = True) -> np.ndarray:
     Z = Z - Z.mean(axis=0)
     if standardize:
         Z = Z / np.where(sd > 0, sd, 1.0)
-    D = ((Z[:, None, :] - Z[None, :, :]) ** 2).sum(-1)
-    np.fill_diagonal(D, np.inf)
-    nn = np.argmin(D, axis=1) // t
-    C = np.zeros((n, n))
-    np.add.at(C, (np.repeat(np.arange(n), t), nn), 1.0)
-    return C / t
+    y = np.repeat(np.arange(n), t)
+    pred = cross_val_predict(KNeighborsClassifier(n_neighbors=1), Z, y, cv=LeaveOneOut())
+    return confusion_matrix(y, pred, labels=np.arange(n), normalize="true")
 
 
 def plot_similarity(matrices: dict, names):
-    """Heatmaps of :func:`similarity_matrix` per property (dict title -> (n, n) matrix)."""
+    """Heatmaps of :func:`feature_similarity` per property (dict title -> (n, n) matrix)."""
     k = len(matrices)
     fig = _fig(figsize=(4.3 * k, 4.4))
     axes = np.atleast_1d(fig.subplots(1, k))
