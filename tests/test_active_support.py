@@ -70,3 +70,27 @@ def test_standin_and_loader():
         load_property_features("no_such_dataset")
     with pytest.raises(ValueError, match="n_objects"):
         make_property_blobs(0, 3)
+
+
+def test_protocol_never_trains_on_a_test_trial():
+    """kaboli-ral §VII-C: the test database (here trials 0-4) is never used for training, however
+    many samples a strategy draws — every training row of the learner comes from the pool."""
+    from tactile_lib.active import ATLPP, TrialOracle, make_property_blobs
+    from tactile_lib.experiments.active import prepare_active_split
+
+    f = make_property_blobs(3, 12, {"a": (2, 3.0), "b": (2, 3.0)}, rng=4)
+    sp = prepare_active_split(f, test_trials=np.arange(5), rng=0)
+    assert np.all(sp.test == np.arange(5)) and not np.isin(sp.train, np.arange(5)).any()
+    assert not np.isin(sp.init_pick, np.arange(5)).any()
+    oracle = TrialOracle(sp.data, sp.pool, rng=1)
+    learner = ATLPP(strategy="random", random_state=2).fit(sp.X0, sp.y0)
+    while oracle.available().any():
+        q = learner.query(available=oracle.available())
+        learner.teach(q.object, q.property, oracle.draw(q.object_index, q.property))
+    for k in f:
+        test_rows = sp.data[k][:, :5].reshape(-1, 2)
+        trained = learner.X_[k]
+        assert trained.shape[0] == 3 * 7                       # every pool trial + the initial one
+        assert not (trained[:, None, :] == test_rows[None, :, :]).all(-1).any()
+    with pytest.raises(ValueError, match="test_trials"):
+        prepare_active_split(f, test_trials=np.arange(11))

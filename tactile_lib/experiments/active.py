@@ -45,6 +45,9 @@ class PropertyFeatures:
     gp_params : dict property -> dict of GP parameters: after the PCA the thermal components are
         not standardised again (``standardize=False``), so the RBF kernel sees their variances as
         the PCA left them instead of inflating the noise-only components.
+    test_trials : ndarray of int or None
+        The dataset's test database (kaboli-ral: trials 0–19 of every object and action), never
+        trained on; None when the dataset defines none (a random hold-out is drawn instead).
     """
 
     features: dict
@@ -52,6 +55,7 @@ class PropertyFeatures:
     source: str
     transformers: dict
     gp_params: dict
+    test_trials: np.ndarray | None = None
 
 
 def _thermal_pca():
@@ -93,7 +97,8 @@ def load_property_features(name: str = "kaboli_ral", *, rng=2026) -> PropertyFea
     names = tuple(str(n) for n in np.asarray(ds["object_names"]).tolist())
     tr = {"thermal": _thermal_pca()} if feats["thermal"].shape[2] > 10 else {}
     gp = {"thermal": {"standardize": False}} if tr else {}
-    return PropertyFeatures(feats, names, f"dataset {name}", tr, gp)
+    test = np.asarray(ds["test_trials"], dtype=int) if "test_trials" in ds else None
+    return PropertyFeatures(feats, names, f"dataset {name}", tr, gp, test)
 
 
 # --------------------------------------------------------------- synthetic stand-in (by name only)
@@ -178,15 +183,24 @@ def _transform(features, train, transformers):
     return out
 
 
-def prepare_active_split(features, *, n_test: int = 10, transformers=None, labels=None, rng=None) -> ActiveSplit:
+def prepare_active_split(features, *, n_test: int = 10, transformers=None, labels=None, rng=None,
+                         test_trials=None) -> ActiveSplit:
     """Split trials into a training pool and a held-out test set, fit the transformers on the
     pool, and draw the initial sample of every object (one per object and property).
+
+    kaboli-ral §VII-C's protocol: a test database of 20 trials per object and action that is
+    never trained on (``test_trials``, the dataset's own), fresh training trials drawn from the
+    rest (kaboli_ral: a pool of 60 per object and action), one initial sample per object and
+    property.
 
     Parameters
     ----------
     features : dict property -> ndarray (n_objects, n_trials, d)
     n_test : int
-        Held-out trials per object, ``1 <= n_test < n_trials - 1``.
+        Held-out trials per object, ``1 <= n_test < n_trials - 1`` (ignored with ``test_trials``).
+    test_trials : array of int, optional
+        A fixed test database: the same trial indices for every object (e.g.
+        ``PropertyFeatures.test_trials``); the pool is every other trial.
     transformers : dict property -> unfitted scikit-learn transformer, optional
         Fitted on this split's training pool only (e.g. the thermal PCA to 10-D).
     labels : ndarray (n_objects,), optional
@@ -206,7 +220,15 @@ def prepare_active_split(features, *, n_test: int = 10, transformers=None, label
     if labels.shape != (n_obj,):
         raise ValueError(f"labels must have shape ({n_obj},); received {labels.shape}")
     g = check_rng(rng)
-    train, test = split_trials(n_obj, n_trials, n_test, g)
+    if test_trials is None:
+        train, test = split_trials(n_obj, n_trials, n_test, g)
+    else:
+        tt = np.unique(np.asarray(test_trials, dtype=int))
+        if tt.ndim != 1 or tt.size < 1 or tt.min() < 0 or tt.max() >= n_trials or tt.size > n_trials - 2:
+            raise ValueError(f"test_trials must be distinct indices in [0, {n_trials}) leaving >= 2 training "
+                             f"trials; received {test_trials!r}"[:300])
+        rest = np.setdiff1d(np.arange(n_trials), tt)
+        train, test = np.tile(rest, (n_obj, 1)), np.tile(tt, (n_obj, 1))
     data = _transform(features, train, transformers)
     init_pick = train[np.arange(n_obj), g.integers(train.shape[1], size=n_obj)]
     pool = np.stack([np.setdiff1d(train[c], [init_pick[c]]) for c in range(n_obj)])
@@ -225,7 +247,8 @@ def _check_count(name: str, value, minimum: int) -> int:
 def learning_curves(features, *, properties: Sequence[str] | None = None, n_steps: int = 60,
                     strategies: Sequence[str] = ("competence", "uniform", "random"), n_test: int = 10,
                     epsilon: float = 0.1, reselect_every: int = 10, transformers=None, property_gp_params=None, rng=None,
-                    repetition: int = 0, labels=None) -> list[dict]:
+                    repetition: int = 0, labels=None, test_trials=None, reselect_on: str = "step",
+                    probability: str = "eq4") -> list[dict]:
     """One repetition of the Fig. 7 study: test accuracy vs collected samples for each strategy.
 
     Every strategy of a repetition shares the hold-out split and the initial samples (one per
@@ -244,6 +267,13 @@ def learning_curves(features, *, properties: Sequence[str] | None = None, n_step
     property_gp_params : dict property -> dict, optional
         Per-property GP parameters (see :class:`ATLPP`).
     labels : ndarray (n_objects,), object names (default 0..n_objects-1)
+    test_trials : array of int, optional
+        The fixed test database (see :func:`prepare_active_split`).
+    reselect_on : {"step", "property"}
+        Hyperparameter schedule (:class:`ATLPP`); ``"step"`` (default) re-selects at the same
+        learner steps for every strategy.
+    probability : {"eq4", "calibrated"}
+        Probability model (:class:`ATLPP`).
 
     Returns
     -------
@@ -258,13 +288,14 @@ def learning_curves(features, *, properties: Sequence[str] | None = None, n_step
     feats = {k: features[k] for k in props}
     n_obj = feats[props[0]].shape[0]
     g_split, *g_strat = spawn_rngs(rng, 1 + len(strategies))
-    sp = prepare_active_split(feats, n_test=n_test, transformers=transformers, labels=labels, rng=g_split)
+    sp = prepare_active_split(feats, n_test=n_test, transformers=transformers, labels=labels, rng=g_split,
+                              test_trials=test_trials)
     data, pool, X0, y0, Xtest, ytest = sp.data, sp.pool, sp.X0, sp.y0, sp.X_test, sp.y_test
     rows = []
     for name, g in zip(strategies, g_strat):
         oracle = TrialOracle(data, pool, rng=g)
-        learner = ATLPP(strategy=name, epsilon=epsilon, reselect_every=reselect_every,
-                        property_gp_params=property_gp_params, random_state=g).fit(X0, y0)
+        learner = ATLPP(strategy=name, epsilon=epsilon, reselect_every=reselect_every, reselect_on=reselect_on,
+                        probability=probability, property_gp_params=property_gp_params, random_state=g).fit(X0, y0)
         stopped = None
         # cached per-property test log-probabilities: only the refitted property changes per step
         logp = {k: np.log(np.maximum(learner.models_[k].predict_proba(Xtest[k]), 1e-300)) for k in props}
@@ -321,12 +352,31 @@ def samples_to_reach(frame, level: float, *, by: str = "strategy", x: str = "n_s
 def discrimination_curves(features, *, n_learning_steps: int = 60, max_actions: int = 5, n_test: int = 10,
                           strategies: Sequence[str] = ("confusion", "random"), epsilon: float = 0.1,
                           reselect_every: int = 10, transformers=None, property_gp_params=None, rng=None, repetition: int = 0,
-                          labels=None, return_models: bool = False):
+                          labels=None, return_models: bool = False, test_trials=None, reselect_on: str = "step",
+                          probability: str = "eq4"):
     """One repetition of the Fig. 8d study.
 
     The robot first learns with AT-LPP (``n_learning_steps`` samples after one per object and
     property, from the training pool), then discriminates every object once per strategy with
     ``max_actions`` actions, each action answered by an unused *held-out* trial of that object.
+
+    Parameters
+    ----------
+    features : dict property -> ndarray (n_objects, n_trials, d)
+    n_learning_steps : int
+        AT-LPP samples after the initial ones.
+    max_actions : int
+        Actions per discrimination episode (the paper: 5).
+    n_test, test_trials, transformers, property_gp_params, labels, epsilon, reselect_every,
+    reselect_on, probability
+        As in :func:`learning_curves`.
+    strategies : sequence of {"confusion", "random"}
+        AT-OD's Eq. 7 choice and the random baseline.
+    rng : None, int or Generator
+    repetition : int
+        Ignored (the :func:`~tactile_lib.experiments.run_repetitions` signature).
+    return_models : bool
+        Also return the learner and the last discriminator.
 
     Returns
     -------
@@ -338,13 +388,15 @@ def discrimination_curves(features, *, n_learning_steps: int = 60, max_actions: 
     max_actions = _check_count("max_actions", max_actions, 1)
     props = tuple(features)
     n_obj = features[props[0]].shape[0]
-    if max_actions > n_test * len(props):
-        raise ValueError(f"max_actions={max_actions} needs more held-out trials than n_test={n_test} per action")
+    n_held = n_test if test_trials is None else len(np.unique(np.asarray(test_trials)))
+    if max_actions > n_held * len(props):
+        raise ValueError(f"max_actions={max_actions} needs more held-out trials than {n_held} per action")
     labels = np.arange(n_obj) if labels is None else np.asarray(labels)
     g_split, g_learn, *g_strat = spawn_rngs(rng, 2 + len(strategies))
-    sp = prepare_active_split(features, n_test=n_test, transformers=transformers, labels=labels, rng=g_split)
+    sp = prepare_active_split(features, n_test=n_test, transformers=transformers, labels=labels, rng=g_split,
+                              test_trials=test_trials)
     data, pool, test = sp.data, sp.pool, sp.test
-    learner = ATLPP(epsilon=epsilon, reselect_every=reselect_every,
+    learner = ATLPP(epsilon=epsilon, reselect_every=reselect_every, reselect_on=reselect_on, probability=probability,
                     property_gp_params=property_gp_params, random_state=g_learn).fit(sp.X0, sp.y0)
     oracle = TrialOracle(data, pool, rng=g_learn)
     for _ in range(n_learning_steps):
