@@ -1,10 +1,10 @@
 """Benchmarks of chapter 02 (``tactile-workbook bench``): the filter + planner step and the study.
 
-* one occupancy update (7 readings, Eq. 1) plus one next-location choice (Eq. 2) on the paper's
-  27 × 24 × 10 grid — target ≤ 1 ms (issue 4);
-* the paper-scale study — 10 repetitions × 3 strategies × 600 moves in the pybullet scene —
-  target ≤ 60 s on the course machine (2 cores). ``quick`` runs 2 repetitions and scales the time
-  up to 10.
+* one occupancy update (7 cone readings over their Eq. 3 footprints, Eq. 1) plus one
+  next-location choice (Eq. 2) on the paper's 27 × 24 × 10 grid — target ≤ 0.3 ms (issue 11);
+* the paper-scale study — 10 repetitions × 4 planners × 600 moves in the pybullet scene, 19 cone
+  rays per sensor — target ≤ 60 s on the course machine (2 cores). ``quick`` runs 2 repetitions
+  and scales the time up to 10.
 """
 
 from __future__ import annotations
@@ -43,7 +43,7 @@ def step_time(repeat: int = 5, number: int = 200) -> float:
 
 
 def study_time(n_repetitions: int = 10, max_moves: int = 600) -> float:
-    """Wall time of the pre-touch study in the pybullet scene (3 strategies), s."""
+    """Wall time of the pre-touch study in the pybullet scene (4 planners), s."""
     from ..experiments import run_repetitions
     from ..experiments.pretouch import pretouch_repetition
 
@@ -58,8 +58,8 @@ def benchmarks(quick: bool) -> list[BenchResult]:
     n = 2 if quick else 10
     study = study_time(n) * (10 / n)
     return [
-        BenchResult("pre-touch: grid update + next location (27×24×10)", step * 1e3, "ms", 1.0, False,
-                    "issue 4 target"),
-        BenchResult("pre-touch: paper study 10 reps × 3 strategies × 600 moves" + (" (from 2 reps)" if quick else ""),
+        BenchResult("pre-touch: cone grid update + next location (27×24×10)", step * 1e3, "ms", 0.3, False,
+                    "issue 11 target"),
+        BenchResult("pre-touch: paper study 10 reps × 4 planners × 600 moves" + (" (from 2 reps)" if quick else ""),
                     study, "s", 60.0, False, "issue 4 target"),
     ]

@@ -78,8 +78,12 @@ def _censored_density(z, mu, sd):
 
     r = (z - mu) / sd
     dens = np.exp(-0.5 * r * r) / (sd * np.sqrt(2.0 * np.pi))
-    dens = np.where(z <= 0.0, ndtr(-mu / sd), dens)
-    return np.where(z >= 1.0, ndtr((mu - 1.0) / sd), dens)
+    lo, hi = z <= 0.0, z >= 1.0
+    if lo.any():
+        dens = np.where(lo, ndtr(-mu / sd), dens)
+    if hi.any():
+        dens = np.where(hi, ndtr((mu - 1.0) / sd), dens)
+    return dens
 
 
 def check_proximity_readings(readings, name: str = "readings") -> np.ndarray:
@@ -122,19 +126,26 @@ def column_posterior(prior, log_likelihood, prob_floor: float = 1e-9) -> np.ndar
         raise ValueError("prior must be finite probabilities in [0, 1]")
     if np.any(np.isnan(ll)) or np.any(ll == np.inf):
         raise ValueError("log_likelihood must not contain NaN or +inf")
+    return _column_posterior(p, ll, prob_floor)
+
+
+def _column_posterior(p, ll, prob_floor):
+    """:func:`column_posterior` without input validation (the grid's hot path)."""
     q = np.clip(p, prob_floor, 1.0 - prob_floor)
-    log_free = np.log1p(-q)
-    excl = np.concatenate([np.zeros((q.shape[0], 1)), np.cumsum(log_free, axis=1)], axis=1)  # (c, m+1)
-    log_mass = excl.copy()
-    log_mass[:, :-1] += np.log(q)
-    logw = log_mass + ll
+    c, m = q.shape
+    logw = np.empty((c, m + 1))
+    logw[:, 0] = 0.0
+    np.cumsum(np.log1p(-q), axis=1, out=logw[:, 1:])                 # log Π_{i<k} (1 − p_i)
+    logw[:, :-1] += np.log(q)
+    logw += ll
     mx = logw.max(axis=1, keepdims=True)
     if not np.all(np.isfinite(mx)):
         raise ValueError("every column needs one hypothesis with a finite log-likelihood")
     w = np.exp(logw - mx)
     z = w.sum(axis=1, keepdims=True)
-    above = np.concatenate([np.zeros((q.shape[0], 1)), np.cumsum(w[:, :-1], axis=1)[:, :-1]], axis=1)
-    post = (q * above + w[:, :-1]) / z
+    wh = w[:, :-1]
+    above = np.cumsum(wh, axis=1) - wh                                  # Σ_{k<j} w_k
+    post = (q * above + wh) / z
     return np.clip(post, prob_floor, 1.0 - prob_floor)
 
 
@@ -203,6 +214,17 @@ class OccupancyGrid:
         depths = (np.arange(nz)[:, None] + s[None, :]) * dz  # (nz, S), from the top
         self._mu, self._sd = proximity_mean_std(depths, c.beyond_table)
         self._mu_free, self._sd_free = proximity_mean_std(np.array([c.workspace_size[2]]), c.beyond_table)
+        # every hypothesis' sub-depth Gaussians in one row: nz·S hit depths, then the free column;
+        # averaging over the S sub-depths (and the single free one) is one matrix product
+        self._mu_all = np.concatenate([self._mu.ravel(), self._mu_free])
+        self._sd_all = np.concatenate([self._sd.ravel(), self._sd_free])
+        S = c.depth_samples
+        avg = np.zeros((nz * S + 1, nz + 1))
+        avg[np.arange(nz * S), np.repeat(np.arange(nz), S)] = 1.0 / S
+        avg[-1, -1] = 1.0
+        self._avg = avg
+        self._inv_sd = 1.0 / self._sd_all
+        self._norm = self._inv_sd / np.sqrt(2.0 * np.pi)
         self.reset()
 
     def reset(self) -> None:
@@ -210,6 +232,8 @@ class OccupancyGrid:
         self.p = np.full(self.shape, float(self.config.prior))
         self._h = binary_entropy(self.p)
         self._h_sum = float(self._h.sum())
+        self._log_free = np.log1p(-self.p).sum(axis=2)
+        self._footprints = {}
         self.n_updates = 0
 
     def copy(self) -> "OccupancyGrid":
@@ -218,6 +242,7 @@ class OccupancyGrid:
         g.__dict__.update(self.__dict__)
         g.p = self.p.copy()
         g._h = self._h.copy()
+        g._log_free = self._log_free.copy()
         return g
 
     # ------------------------------------------------------------------ geometry
@@ -256,11 +281,15 @@ class OccupancyGrid:
         -------
         ndarray of shape (n, nz + 1)
         """
-        z = check_proximity_readings(readings)
-        dens = _censored_density(z[:, None, None], self._mu[None], self._sd[None])  # (n, nz, S)
-        ll_hit = np.log(np.maximum(dens.mean(axis=2), 1e-300))
-        ll_free = np.log(np.maximum(_censored_density(z[:, None], self._mu_free[None], self._sd_free[None]), 1e-300))
-        return np.concatenate([ll_hit, ll_free], axis=1)
+        return self._hypothesis_ll(check_proximity_readings(readings))
+
+    def _hypothesis_ll(self, z):
+        r = (z[:, None] - self._mu_all[None, :]) * self._inv_sd[None, :]
+        dens = np.exp(-0.5 * r * r) * self._norm[None, :]                       # (n, nz·S + 1)
+        edge = (z <= 0.0) | (z >= 1.0)
+        if edge.any():                                                          # censored readings
+            dens[edge] = _censored_density(z[edge, None], self._mu_all[None], self._sd_all[None])
+        return np.log(np.maximum(dens @ self._avg, 1e-300))
 
     # ------------------------------------------------------------------ update
     def update(self, sensor_xy, readings) -> np.ndarray:
@@ -285,20 +314,30 @@ class OccupancyGrid:
             The distinct columns updated.
         """
         z = check_proximity_readings(readings)
-        ij = self.columns_of(sensor_xy)
-        if ij.shape[0] != z.shape[0]:
-            raise ValueError(f"sensor_xy and readings must have the same length; received {ij.shape[0]} and {z.shape[0]}")
-        if z.size == 0:
-            return ij
-        cols, w = sensor_footprint(self.config, sensor_xy)
-        ll = w.T @ self.hypothesis_log_likelihood(z)            # (u, nz + 1): tempered, summed (Eq. 1)
+        xy = np.asarray(sensor_xy, dtype=float)
+        key = xy.tobytes() + bytes(str(xy.shape), "ascii")
+        fp = self._footprints.get(key)
+        if fp is None:                              # the end effector revisits column centres: cache
+            ij = self.columns_of(xy)                # validates the positions once
+            if ij.shape[0] != z.shape[0]:
+                raise ValueError(f"sensor_xy and readings must have the same length; received {ij.shape[0]} and "
+                                 f"{z.shape[0]}")
+            if z.size == 0:
+                return ij
+            fp = self._footprints[key] = sensor_footprint(self.config, xy)
+        elif fp[1].shape[0] != z.shape[0]:
+            raise ValueError(f"sensor_xy and readings must have the same length; received {fp[1].shape[0]} and "
+                             f"{z.shape[0]}")
+        cols, w = fp
+        ll = w.T @ self._hypothesis_ll(z)             # (u, nz + 1): tempered, summed (Eq. 1)
         ui, uj = cols[:, 0], cols[:, 1]
         col_top_down = self.p[ui, uj, ::-1]  # (u, nz), cell 0 nearest the skin
-        post = column_posterior(col_top_down, ll, self.config.prob_floor)[:, ::-1]
+        post = _column_posterior(col_top_down, ll, self.config.prob_floor)[:, ::-1]
         self.p[ui, uj, :] = post
         h_new = binary_entropy(post)
         self._h_sum += float(h_new.sum() - self._h[ui, uj, :].sum())
         self._h[ui, uj, :] = h_new
+        self._log_free[ui, uj] = np.log1p(-post).sum(axis=1)
         self.n_updates += 1
         return cols
 
@@ -318,4 +357,4 @@ class OccupancyGrid:
 
     def column_occupancy(self) -> np.ndarray:
         """Probability that each column holds any object, ``1 − ∏_k (1 − p_k)``; shape (nx, ny)."""
-        return -np.expm1(np.log1p(-self.p).sum(axis=2))
+        return -np.expm1(self._log_free)

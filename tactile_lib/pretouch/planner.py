@@ -121,6 +121,12 @@ class ActivePlanner:
         self.config = config
         self.nx, self.ny = config.grid_shape[:2]
         self.kernel = detection_kernel(config)
+        # Eq. 3 is separable, P_D = P_max · e^{−σ(Δx/d)²} · e^{−σ(Δy/d)²}: Eq. 2's sums become two
+        # small matrix products (factors over column indices, shape (nx, nx) and (ny, ny))
+        dx, dy = config.cell_size[:2]
+        ix, iy = np.arange(self.nx), np.arange(self.ny)
+        self._fx = config.p_max * np.exp(-config.sigma * ((ix[:, None] - ix[None, :]) * dx / config.d_max) ** 2)
+        self._fy = np.exp(-config.sigma * ((iy[:, None] - iy[None, :]) * dy / config.d_max) ** 2)
         self.non_detection = np.ones((self.nx, self.ny))
         self.last_scores = np.zeros(0)
 
@@ -140,10 +146,8 @@ class ActivePlanner:
         """The neighbour of ``current`` that maximises Eq. 2; ties go to the first in raster order."""
         cand = neighbours(current, (self.nx, self.ny))
         pxy = self.search_map(grid)
-        ii = (self.nx - 1 - cand[:, 0])[:, None] + np.arange(self.nx)[None, :]  # (k, nx)
-        jj = (self.ny - 1 - cand[:, 1])[:, None] + np.arange(self.ny)[None, :]  # (k, ny)
-        pd = self.kernel[ii[:, :, None], jj[:, None, :]]  # (k, nx, ny)
-        self.last_scores = np.einsum("kab,ab->k", pd, pxy)
+        # Σ_ab P_D(a − i, b − j) p(a, b) = Σ_b [fx[i] @ pxy]_b fy[j, b]   (separable Eq. 3)
+        self.last_scores = np.einsum("kb,kb->k", self._fx[cand[:, 0]] @ pxy, self._fy[cand[:, 1]])
         return cand[int(np.argmax(self.last_scores))]
 
 
