@@ -97,7 +97,7 @@ def load_property_features(name: str = "kaboli_ral", *, rng=2026) -> PropertyFea
     names = tuple(str(n) for n in np.asarray(ds["object_names"]).tolist())
     tr = {"thermal": _thermal_pca()} if feats["thermal"].shape[2] > 10 else {}
     gp = {"thermal": {"standardize": False}} if tr else {}
-    test = np.asarray(ds["test_trials"], dtype=int) if "test_trials" in ds else None
+    test = np.asarray(ds["test_trials"], dtype=int) if "test_trials" in ds.arrays else None
     return PropertyFeatures(feats, names, f"dataset {name}", tr, gp, test)
 
 
@@ -311,8 +311,11 @@ def learning_curves(features, *, properties: Sequence[str] | None = None, n_step
             if not avail.any():
                 break
             q = learner.query(available=avail)
+            before = {k: learner.models_[k] for k in props}
             learner.teach(q.object, q.property, oracle.draw(q.object_index, q.property))
-            logp[q.property] = np.log(np.maximum(learner.models_[q.property].predict_proba(Xtest[q.property]), 1e-300))
+            for k in props:                         # the refitted models (all of them at a re-selection step)
+                if learner.models_[k] is not before[k]:
+                    logp[k] = np.log(np.maximum(learner.models_[k].predict_proba(Xtest[k]), 1e-300))
             if stopped is None and learner.should_stop():
                 stopped = step
             rows.append(dict(strategy=name, step=step, n_samples=n_obj * len(props) + step,

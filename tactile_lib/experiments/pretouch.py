@@ -54,7 +54,8 @@ from ..sim.sensors import proximity_reading
 from ..sim.world import World
 
 __all__ = ["PretouchSceneConfig", "PretouchScene", "fit_to_workspace", "pretouch_repetition",
-           "run_strategies", "merge_study", "merge_workspace_config", "resolvable_cells", "largest_gap"]
+           "run_strategies", "merge_study", "merge_workspace_config", "resolvable_cells", "largest_gap",
+           "gap_at", "mean_interval"]
 
 SENSOR_MODELS = ("extrapolated", "sim")
 
@@ -275,6 +276,40 @@ def largest_gap(frame, better: str, worse: str, *, by: str = "strategy", x: str 
     gap = gap.dropna()
     k = gap.idxmax()
     return int(k), float(gap.loc[k])
+
+
+def mean_interval(values, confidence: float = 0.95) -> tuple[float, float, float]:
+    """Mean and Student-t confidence interval of per-repetition values.
+
+    Parameters
+    ----------
+    values : array_like of shape (n,), n >= 2, finite
+    confidence : float in (0, 1)
+
+    Returns
+    -------
+    (mean, low, high)
+    """
+    from scipy import stats
+
+    v = np.asarray(values, dtype=float).ravel()
+    if v.size < 2 or not np.all(np.isfinite(v)):
+        raise ValueError(f"values must hold >= 2 finite numbers; received {v.size} values")
+    if not 0.0 < confidence < 1.0:
+        raise ValueError(f"confidence must lie in (0, 1); received {confidence!r}")
+    m = float(v.mean())
+    sem = float(stats.sem(v))
+    if sem == 0.0:
+        return m, m, m
+    lo, hi = stats.t.interval(confidence, v.size - 1, loc=m, scale=sem)
+    return m, float(lo), float(hi)
+
+
+def gap_at(frame, move: int, better: str, worse: str, *, y: str = "entropy", relative: bool = True) -> np.ndarray:
+    """Per-repetition gap ``(worse − better) / worse`` (or the difference) at one move; shape (n_repetitions,)."""
+    m = frame[frame["move"] == int(move)].pivot_table(index="repetition", columns="strategy", values=y)
+    g = m[worse] - m[better]
+    return (g / m[worse] if relative else g).to_numpy()
 
 
 def pretouch_repetition(rng, repetition: int = 0, *, strategies=PLANNERS, max_moves: int = 600,

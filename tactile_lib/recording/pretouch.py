@@ -58,7 +58,8 @@ def log_exploration(rec, result, config, *, truth=(), detected=(), grid_every: i
     if log_readings:
         for k in range(result.readings.shape[1]):
             rec.log_series(f"skin/cell_{k}/proximity", steps, result.readings[:, k], timeline="step")
-    colour = {"active": (220, 40, 40, 255), "uniform": (40, 90, 220, 255), "random": (40, 160, 60, 255)}.get(
+    colour = {"active": (220, 40, 40, 255), "sweep": (40, 90, 220, 255), "sweep_wide": (140, 60, 200, 255),
+              "random": (40, 160, 60, 255)}.get(
         s, (230, 140, 0, 255))
     for m in range(n + 1):
         rec.set_step(int(steps[m]))

@@ -10,7 +10,7 @@ import numpy as np
 __all__ = ["plot_entropy_curves", "plot_exploration", "plot_explorations", "plot_merge_study",
            "STRATEGY_COLOURS"]
 
-STRATEGY_COLOURS = {"active": "tab:red", "uniform": "tab:blue", "random": "tab:green"}
+STRATEGY_COLOURS = {"active": "tab:red", "sweep": "tab:blue", "sweep_wide": "tab:purple", "random": "tab:green"}
 
 
 def _figure(figsize):
@@ -19,7 +19,7 @@ def _figure(figsize):
     return Figure(figsize=figsize, layout="constrained")
 
 
-def plot_entropy_curves(frame, *, ax=None):
+def plot_entropy_curves(frame, *, ax=None, column: str = "entropy"):
     """Normalised grid entropy vs moves, mean ± one standard deviation over repetitions (Fig. 6e analogue).
 
     Parameters
@@ -27,19 +27,27 @@ def plot_entropy_curves(frame, *, ax=None):
     frame : pandas.DataFrame
         Columns ``strategy``, ``move``, ``entropy`` (and ``repetition``), as returned by
         :func:`tactile_lib.experiments.pretouch.pretouch_repetition` through ``run_repetitions``.
+    column : str
+        The entropy column to draw (``"entropy"``: all cells; ``"entropy_resolvable"``: the cells
+        that can become certain).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
-    for col in ("strategy", "move", "entropy"):
+    for col in ("strategy", "move", column):
         if col not in frame.columns:
             raise ValueError(f"frame must have a {col!r} column; it has {list(frame.columns)}")
     fig = _figure((6.4, 4.0)) if ax is None else ax.figure
     ax = ax if ax is not None else fig.add_subplot()
     for s, grp in frame.groupby("strategy", sort=False):
-        st = grp.groupby("move")["entropy"].agg(["mean", "std"]).fillna(0.0)
+        st = grp.groupby("move")[column].agg(["mean", "std"]).fillna(0.0)
         c = STRATEGY_COLOURS.get(s)
         ax.plot(st.index, st["mean"], color=c, label=s)
         ax.fill_between(st.index, st["mean"] - st["std"], st["mean"] + st["std"], color=c, alpha=0.2)
     ax.set_xlabel("end-effector moves")
-    ax.set_ylabel("normalised grid entropy (bits per cell)")
+    ax.set_ylabel("normalised grid entropy (mean nats per cell / ln 2)" if column == "entropy"
+                  else "entropy of resolvable cells (nats / ln 2)")
     ax.set_title("Workspace uncertainty during exploration (mean ± 1 s.d.)")
     ax.legend()
     ax.grid(alpha=0.3)
