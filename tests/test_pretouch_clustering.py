@@ -126,3 +126,11 @@ def test_bad_grid_shape_raises():
         score_localisation([(0, 0, 0)], [], CFG)
     with pytest.raises(ValueError, match="size"):
         Box((0, 0, 0), (-1, 1, 1))
+
+
+def test_score_returns_the_box_to_object_assignment():
+    truth = [Box((0.2, 0.2, 0.03), (0.1, 0.1, 0.06)), Box((0.8, 0.4, 0.03), (0.1, 0.1, 0.06))]
+    det = [truth[1], Box((0.21, 0.19, 0.03), (0.1, 0.1, 0.06)), Box((0.5, 0.5, 0.03), (0.05, 0.05, 0.06))]
+    s = score_localisation(det, truth, CFG)
+    assert s["assignment"].tolist() == [1, 0]
+    assert score_localisation(det[:1], truth, CFG)["assignment"].tolist() == [-1, 0]

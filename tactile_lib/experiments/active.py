@@ -20,10 +20,11 @@ from ..active.atod import ATOD
 from ..active.synthetic import KABOLI_RAL_NAMES
 from ..datasets import load_dataset
 from ..runtime import check_rng, spawn_rngs
+from .pretouch import mean_interval
 
 __all__ = ["PROPERTY_ACTIONS", "PropertyFeatures", "load_property_features", "make_kaboli_ral_standin",
            "ActiveSplit", "prepare_active_split", "learning_curves", "samples_to_reach",
-           "discrimination_curves", "STANDIN"]
+           "discrimination_curves", "STANDIN", "mean_interval", "per_repetition"]
 
 #: The name that asks :func:`load_property_features` for the synthetic stand-in.
 STANDIN = "standin"
@@ -350,6 +351,17 @@ def samples_to_reach(frame, level: float, *, by: str = "strategy", x: str = "n_s
         hit = mean.index[mean.to_numpy() >= level]
         out[name] = int(hit[0]) if len(hit) else None
     return out
+
+
+def per_repetition(frame, fn, *, by: str = "repetition") -> np.ndarray:
+    """``fn(sub_frame)`` for every repetition of a tidy frame; shape (n_repetitions,).
+
+    For gains with a 95 % interval over repetitions (:func:`mean_interval`), e.g.
+    ``per_repetition(curves, lambda f: auc(f, "competence") - auc(f, "random"))``.
+    """
+    if by not in frame.columns:
+        raise ValueError(f"frame must have a {by!r} column; it has {list(frame.columns)}")
+    return np.array([float(fn(g)) for _, g in frame.groupby(by, sort=True)])
 
 
 def discrimination_curves(features, *, n_learning_steps: int = 60, max_actions: int = 5, n_test: int = 10,

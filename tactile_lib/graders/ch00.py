@@ -9,7 +9,8 @@ from ..exercises import numeric_grader as _close, register_exercise
 register_exercise(
     "00.1",
     "Normalised Shannon entropy of a 27 × 24 × 10 occupancy grid with every cell at p = 0.5.",
-    _close(1.0, 1e-9, "each binary cell at p = 0.5 carries one full bit; normalise by the number of cells."),
+    _close(1.0, 1e-9, "each binary cell at p = 0.5 has the largest entropy, ln 2 nats; the normalised entropy "
+                     "divides the mean by ln 2."),
 )
 register_exercise(
     "00.2",

@@ -3,8 +3,7 @@
 import numpy as np
 
 from ..exercises import numeric_grader as _close, register_exercise
-from ..pretouch import PretouchConfig, detection_probability
-from ..skin_spec import cell_centres
+from ..pretouch import PretouchConfig, cone_half_angle, detection_probability
 
 _CFG = PretouchConfig()
 
@@ -18,17 +17,15 @@ register_exercise(
 )
 register_exercise(
     "02.2",
-    "How many moves does the uniform sweep need to sense every column of the paper's 27 × 24 grid once "
+    "How many moves does the 1-row sweep need to sense every column of the paper's 27 × 24 grid once "
     "(the start column is sensed before the first move)?",
     _close(27 * 24 - 1, 0.0, "one new column per move; the first column costs no move."),
 )
 register_exercise(
     "02.3",
-    "Two objects are separated along x. What is the smallest gap (m) that guarantees, for any alignment with "
-    "the grid, one whole column between them whose 7 sensors all miss both objects? (sensor span along x: "
-    "the skin's cells reach ±14 mm from the centre)",
-    _close(float(_CFG.cell_size[0] + 2 * np.abs(cell_centres()[:, 0]).max()), 1e-3,
-           "a column is read as free only if no sensor in it sees an object: the gap must hold a cell length "
-           "plus the sensor span on both sides."),
+    "Half-angle (degrees) of the proximity sensor's emission cone whose radius at the table, 10 cm below "
+    "the skin, is d_max = 5 cm.",
+    _close(float(np.degrees(cone_half_angle(_CFG))), 0.05,
+           "tan θ = d_max / H: θ = atan(0.05 / 0.10)."),
     points=2,
 )

@@ -221,6 +221,15 @@ def score_localisation(detected, truth, config: PretouchConfig | None = None) ->
     Detections and objects are matched one-to-one (Hungarian assignment on x-y centroid distance);
     an object is *found* when its match lies within ``config.match_tolerance`` in x-y.
 
+    Parameters
+    ----------
+    detected : sequence of Box
+        The localised boxes (:func:`localise_objects`).
+    truth : sequence of Box
+        The ground-truth objects.
+    config : PretouchConfig, optional
+        Its ``match_tolerance`` (m) and workspace size are used.
+
     Returns
     -------
     dict
@@ -230,7 +239,9 @@ def score_localisation(detected, truth, config: PretouchConfig | None = None) ->
         objects present it is the workspace diagonal), ``centroid_error_xy_m``, ``mean_iou`` (mean
         over the ground-truth objects, unmatched count as 0; 1.0 for an empty scene with no
         detections), ``iou`` (per object, ndarray), ``errors_xy`` (per object, m; NaN-free: the
-        workspace diagonal for unmatched objects).
+        workspace diagonal for unmatched objects), ``assignment`` (per object: the index of its
+        matched detection within ``match_tolerance``, or −1 — the box-to-object assignment a robot
+        visiting the boxes needs, ndarray of int).
     """
     from scipy.optimize import linear_sum_assignment
 
@@ -242,6 +253,7 @@ def score_localisation(detected, truth, config: PretouchConfig | None = None) ->
     diag = float(np.linalg.norm(config.workspace_size))
     nt, nd = len(tru), len(det)
     iou = np.zeros(nt)
+    assign = np.full(nt, -1, dtype=int)
     err_xy = np.full(nt, diag)
     err3 = np.full(nt, diag)
     if nt and nd:
@@ -253,7 +265,9 @@ def score_localisation(detected, truth, config: PretouchConfig | None = None) ->
             err_xy[r] = cost[r, c]
             err3[r] = float(np.linalg.norm(ct[r] - cd[c]))
             iou[r] = box_iou(tru[r], det[c])
+            assign[r] = c
     found = err_xy <= config.match_tolerance
+    assign[~found] = -1
     matched = err_xy < diag
     return {
         "n_true": nt,
@@ -266,4 +280,5 @@ def score_localisation(detected, truth, config: PretouchConfig | None = None) ->
         "mean_iou": float(iou.mean()) if nt else (1.0 if nd == 0 else 0.0),
         "iou": iou,
         "errors_xy": err_xy,
+        "assignment": assign,
     }
