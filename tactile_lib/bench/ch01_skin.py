@@ -3,11 +3,12 @@ and wall time to generate both skin datasets.
 
 * **simulated seconds per wall second** of press, slide and static contact (target ≥ 20× real
   time, issue 3): mean over a few objects and seeds, one process.
-* **dataset generation wall time** (target ≤ 180 s on a 2-core machine): the full
-  ``kaboli_ral`` + ``kaboli_attl`` generation into a temporary folder; with ``quick=True`` it is
-  *estimated* from 8 trials run in one process, scaled to the 740 object-trials and divided by the
-  number of cores (no process start-up, perfect scaling: an optimistic estimate) — the
-  benchmark's name says so.
+* **dataset generation wall time**: the full ``kaboli_ral`` (9 × 80 trials since issue 11: the
+  20-trial test database + a 60-trial training pool) + ``kaboli_attl`` (28 × 20) generation into a
+  temporary folder; with ``quick=True`` it is *estimated* from 8 trials run in one process, scaled
+  to the 1,280 object-trials and divided by the number of cores (no process start-up, perfect
+  scaling: an optimistic estimate) — the benchmark's name says so. The issue-3 target of 180 s was
+  set for 740 object-trials; it is scaled here by 1280 / 740 (311 s).
 """
 
 from __future__ import annotations
@@ -42,7 +43,7 @@ def benchmarks(quick: bool) -> list[BenchResult]:
     for action in ("press", "slide", "static"):
         rtf = action_real_time_factor(action, n_trials=1 if quick else 3)
         out.append(BenchResult(f"{action}: simulated s per wall s", rtf, "×", 20.0, True, "issue 3 target"))
-    n_full = (len(KABOLI_RAL_OBJECTS) + len(KABOLI_ATTL_OBJECTS)) * skin.N_TRIALS
+    n_full = len(KABOLI_RAL_OBJECTS) * skin.N_TRIALS_RAL + len(KABOLI_ATTL_OBJECTS) * skin.N_TRIALS
     if quick:
         import os
 
@@ -60,5 +61,5 @@ def benchmarks(quick: bool) -> list[BenchResult]:
             skin.generate_kaboli_attl(folder=tmp, progress=False)
             wall = time.perf_counter() - t0
         name = "both skin datasets from scratch (wall)"
-    out.append(BenchResult(name, wall, "s", 180.0, False, "issue 3 target, 2 cores"))
+    out.append(BenchResult(name, wall, "s", 180.0 * n_full / 740, False, "issue 3 target × trials/740, 2 cores"))
     return out

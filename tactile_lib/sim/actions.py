@@ -416,8 +416,22 @@ def _check_spec(spec):
 def press(spec: ObjectSpec, rng=None, config: ActionConfig | None = None, skin: SkinConfig | None = None) -> TrialRecord:
     """Light contact, then press ``press_depth`` and record ``press_record`` s (kaboli-ral §VII-B2).
 
-    Returns a :class:`TrialRecord` whose ``force`` (n, 21) covers the approach, the light contact
-    and the press; :func:`tactile_lib.features.stiffness.stiffness_feature` takes it as is.
+    Parameters
+    ----------
+    spec : ObjectSpec
+        The object (its material sets stiffness, texture and thermal response).
+    rng : None, int or Generator
+        An int is the trial's seed (``TrialRecord.seed``); a generator draws one.
+    config : ActionConfig, optional
+        Action parameters (kaboli-ral §VII-B2 defaults).
+    skin : SkinConfig, optional
+        The patch (default geometry and mass).
+
+    Returns
+    -------
+    TrialRecord
+        ``force`` (n, 21) N covers the approach, the light contact and the press;
+        :func:`tactile_lib.features.stiffness.stiffness_feature` takes it as is.
     """
     _check_spec(spec)
     cfg = config or ActionConfig()
@@ -437,7 +451,26 @@ def press(spec: ObjectSpec, rng=None, config: ActionConfig | None = None, skin: 
 
 def slide(spec: ObjectSpec, rng=None, config: ActionConfig | None = None, skin: SkinConfig | None = None,
           accelerometer: sensors.AccelerometerConfig | None = None) -> TrialRecord:
-    """Light contact, then slide ``slide_distance`` at ``slide_speed``; accelerometers at 1 kHz."""
+    """Light contact, then slide ``slide_distance`` at ``slide_speed``; accelerometers at 1 kHz.
+
+    Parameters
+    ----------
+    spec : ObjectSpec
+        The object (its material sets stiffness, texture and thermal response).
+    rng : None, int or Generator
+        An int is the trial's seed (``TrialRecord.seed``); a generator draws one.
+    config : ActionConfig, optional
+        Action parameters (kaboli-ral §VII-B2 defaults).
+    skin : SkinConfig, optional
+        The patch (default geometry and mass).
+    accelerometer : AccelerometerConfig, optional
+        The vibration model.
+
+    Returns
+    -------
+    TrialRecord
+        ``acceleration`` (m, 7, 3) m/s² at ``rates["acceleration"]`` over the slide.
+    """
     _check_spec(spec)
     cfg = config or ActionConfig()
     acfg = accelerometer or sensors.AccelerometerConfig()
@@ -481,7 +514,26 @@ def slide(spec: ObjectSpec, rng=None, config: ActionConfig | None = None, skin: 
 def static_contact(spec: ObjectSpec, rng=None, config: ActionConfig | None = None, skin: SkinConfig | None = None,
                    thermal: sensors.ThermalConfig | None = None) -> TrialRecord:
     """Light contact, press ``static_depth``, hold ``static_contact_time`` s, lift for
-    ``static_lift_time`` s; temperatures at ``thermal.sample_rate``."""
+    ``static_lift_time`` s; temperatures at ``thermal.sample_rate``.
+
+    Parameters
+    ----------
+    spec : ObjectSpec
+        The object (its material sets stiffness, texture and thermal response).
+    rng : None, int or Generator
+        An int is the trial's seed (``TrialRecord.seed``); a generator draws one.
+    config : ActionConfig, optional
+        Action parameters (kaboli-ral §VII-B2 defaults).
+    skin : SkinConfig, optional
+        The patch (default geometry and mass).
+    thermal : ThermalConfig, optional
+        The heat-exchange and sensor model.
+
+    Returns
+    -------
+    TrialRecord
+        ``temperature`` (k, 7) °C over contact and recovery; ``contact_temperatures()`` the contact part.
+    """
     _check_spec(spec)
     cfg = config or ActionConfig()
     tcfg = thermal or sensors.ThermalConfig()
@@ -511,7 +563,19 @@ _RUNNERS = {"press": press, "slide": slide, "static": static_contact}
 
 
 def run_action(action: str, spec: ObjectSpec, rng=None, config: ActionConfig | None = None) -> TrialRecord:
-    """Run ``action`` (one of :data:`ACTIONS`) on ``spec``."""
+    """Run ``action`` on ``spec``.
+
+    Parameters
+    ----------
+    action : {"press", "slide", "static"}
+    spec : ObjectSpec
+    rng : None, int or Generator
+    config : ActionConfig, optional
+
+    Returns
+    -------
+    TrialRecord
+    """
     if action not in _RUNNERS:
         raise ValueError(f"action must be one of {ACTIONS}; received {action!r}")
     return _RUNNERS[action](spec, rng, config)
@@ -519,7 +583,23 @@ def run_action(action: str, spec: ObjectSpec, rng=None, config: ActionConfig | N
 
 def explore(spec: ObjectSpec, rng=None, config: ActionConfig | None = None,
             actions: tuple[str, ...] = ACTIONS) -> dict[str, TrialRecord]:
-    """One trial of each of ``actions`` on ``spec``, each with its own child generator."""
+    """One trial of each of ``actions`` on ``spec``, each with its own child generator.
+
+    (Not :func:`tactile_lib.pretouch.explore_workspace`, the pre-touch exploration loop.)
+
+    Parameters
+    ----------
+    spec : ObjectSpec
+    rng : None, int or Generator
+    config : ActionConfig, optional
+    actions : tuple of str
+        A non-empty subset of :data:`ACTIONS`.
+
+    Returns
+    -------
+    dict
+        action name → TrialRecord.
+    """
     _check_spec(spec)
     bad = [a for a in actions if a not in _RUNNERS]
     if bad or not actions:
