@@ -112,7 +112,10 @@ def proximity_mean_std(distance_m, beyond_table: str = "extrapolate") -> tuple[n
     mean, std : ndarray, same shape as ``distance_m``
         Dimensionless readings in [0, 1].
     """
-    d = np.asarray(distance_m, dtype=float)
+    try:
+        d = np.asarray(distance_m, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"distance_m must be a number or an array of numbers (m); received {distance_m!r}"[:200]) from None
     if not np.all(np.isfinite(d)) or np.any(d < 0):
         raise ValueError(f"distance_m must be finite and >= 0 (metres); received {distance_m!r}"[:200])
     if beyond_table not in PROXIMITY_BEYOND_TABLE:

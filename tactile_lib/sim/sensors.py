@@ -40,12 +40,8 @@ def _finite_array(name: str, value, *, ndim_min: int = 0) -> np.ndarray:
 
 # --------------------------------------------------------------------------- proximity
 
-def proximity_mean_std(distance_m, beyond_table: str = "extrapolate") -> tuple[np.ndarray, np.ndarray]:
-    """Mean and σ of the reading at ``distance_m`` (m): :func:`tactile_lib.skin_spec.proximity_mean_std`."""
-    d = _finite_array("distance_m", distance_m)
-    if np.any(d < 0):
-        raise ValueError(f"distance_m must be >= 0 m; received minimum {float(d.min())}")
-    return skin_spec.proximity_mean_std(d, beyond_table)
+#: The one proximity model of the workbook (re-exported: the simulator and the filter share it).
+proximity_mean_std = skin_spec.proximity_mean_std
 
 
 def proximity_reading(distance_m, rng=None, *, beyond_table: str = "extrapolate") -> np.ndarray:
