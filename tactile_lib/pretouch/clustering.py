@@ -63,8 +63,10 @@ class Box:
 
     @property
     def quaternion_xyzw(self) -> np.ndarray:
-        """The yaw as an (x, y, z, w) quaternion."""
-        return np.array([0.0, 0.0, np.sin(self.yaw / 2), np.cos(self.yaw / 2)])
+        """The yaw as an (x, y, z, w) quaternion (:class:`scipy.spatial.transform.Rotation`)."""
+        from scipy.spatial.transform import Rotation
+
+        return Rotation.from_euler("z", float(self.yaw)).as_quat()
 
 
 def _check_grid(p, config: PretouchConfig) -> np.ndarray:
