@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tactile_lib import runtime
 from tactile_lib.datasets import DatasetError, dataset_paths, load_dataset, save_dataset, versioned_file_name
 
 

@@ -110,3 +110,14 @@ def test_load_attl_data_committed_dataset():
     assert len(d.names) == 28 and d.is_prior.sum() == 21
     assert set(d.unrelated) >= {"stiffness", "texture", "thermal", "all_properties"}
     assert all(np.all(d.is_prior[v]) for v in d.unrelated.values())
+
+
+def test_missing_dataset_is_an_error_and_the_standin_only_by_name(tmp_path, monkeypatch):
+    from tactile_lib.datasets import DatasetError
+
+    with pytest.raises(DatasetError):
+        load_attl_data("no_such_dataset")
+    s = load_attl_data("standin", rng=0)
+    assert s.source == "synthetic stand-in" and len(s.names) == 28
+    with pytest.raises(ValueError, match="name"):
+        load_attl_data("")

@@ -83,16 +83,23 @@ def _standin(rng) -> AttlData:
     return AttlData(feats, tuple(f"object_{i + 1}" for i in range(28)), is_prior, unrelated, "synthetic stand-in")
 
 
-def load_attl_data(name: str = "kaboli_attl", *, allow_standin: bool = True, rng=2026) -> AttlData:
-    """Load the chapter-01 dataset ``name`` (or a synthetic stand-in when it is missing)."""
-    from ..datasets import DatasetError, load_dataset
+def load_attl_data(name: str = "kaboli_attl", *, rng=2026) -> AttlData:
+    """The 28 objects of chapter 01's dataset ``name``, or the synthetic stand-in when ``name ==
+    "standin"`` (drawn from ``rng``).
 
-    try:
-        ds = load_dataset(name)
-    except DatasetError:
-        if not allow_standin:
-            raise
+    Raises
+    ------
+    DatasetError
+        When the dataset is missing, corrupt or does not match its manifest — never replaced
+        silently by the stand-in (claims registered on the stand-in carry ``note="synthetic stand-in"``).
+    """
+    from ..datasets import load_dataset
+
+    if not isinstance(name, str) or not name:
+        raise ValueError(f"name must be a dataset name or 'standin'; received {name!r}")
+    if name == "standin":
         return _standin(rng)
+    ds = load_dataset(name)
     feats = {k: np.asarray(ds[f"X_{k}"], float) for k in PROPERTIES}
     unrelated = {k[len("unrelated_"):]: np.asarray(ds[k], dtype=np.int64) for k in ds.arrays if k.startswith("unrelated_")}
     return AttlData(feats, tuple(str(n) for n in np.asarray(ds["object_names"]).tolist()),
