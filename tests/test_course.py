@@ -71,12 +71,10 @@ def test_build_writes_config_and_one_assignment_per_chapter_with_exercises(built
 
 
 @pytest.mark.parametrize("stem", CHAPTERS)
-def test_every_chapter_has_numeric_code_and_open_exercises_with_references(built, stem, request):
+def test_every_chapter_has_numeric_code_and_open_exercises_with_references(built, stem):
     chapter = stem[:2]
-    if not any(m.endswith(f"ch{chapter}_course") for m in course.grader_modules(chapter)):
-        request.applymarker(pytest.mark.xfail(
-            reason=f"no tactile_lib/graders/ch{chapter}_course.py yet: issue 16 asks for a code exercise "
-                   "and an open question per chapter (see graders/ch00_course.py)", strict=False))
+    assert any(m.endswith(f"ch{chapter}_course") for m in course.grader_modules(chapter)), \
+        f"no tactile_lib/graders/ch{chapter}_course.py (a code exercise and an open question; see ch00_course.py)"
     kinds = {E._get(i).kind for i in built.assignments[stem]}
     assert {"answer", "code", "open"} <= kinds, f"{stem} lacks an exercise kind: {kinds}"
     missing = {k: v for k, v in built.skipped.items() if k.startswith(chapter + ".")}

@@ -145,6 +145,39 @@ def test_chapter_exercises_orders_numbers_before_letters():
     assert [e.id for e in E.chapter_exercises("t9")] == ["t9.2", "t9.10", "t9.c1", "t9.q1"]
 
 
+# the library's own functions, in the call signature of chapters 05, 06, 08 and 09's code exercises
+def _attl_gamma(mean_prediction, threshold):
+    from tactile_lib.transfer.attl import select_priors, transfer_gamma
+
+    return transfer_gamma(select_priors(mean_prediction)[1], threshold)
+
+
+def _lssvm_alpha_b(X, y, C):
+    from tactile_lib.transfer.lssvm import lssvm_solve
+
+    alpha, b, _ = lssvm_solve(X, y, C)
+    return np.append(alpha, b)
+
+
+def _coral(source, target):
+    import torch
+
+    from tactile_lib.visuotactile.losses import CORALLoss
+
+    return CORALLoss()(torch.as_tensor(np.asarray(source, float)), torch.as_tensor(np.asarray(target, float))).item()
+
+
+def _log_odds_cell(p, hits, p_hit, p_miss, clamp_min, clamp_max):
+    from tactile_lib.visuotactile.nbt import BoxGrid, OccupancyConfig, TouchOccupancyGrid
+
+    grid = TouchOccupancyGrid(BoxGrid((0.0, 0.0, 0.0), (1.0, 1.0, 1.0), (1, 1, 1)),
+                              OccupancyConfig(p_hit=p_hit, p_miss=p_miss, prior=p, clamp_min=clamp_min,
+                                              clamp_max=clamp_max))
+    for h in hits:
+        grid.update_cells([0] if h else [], [] if h else [0])
+    return float(grid.probabilities.item())
+
+
 def test_course_exercises_every_chapter_has_three_kinds_and_references_match_the_library():
     import importlib
 
@@ -157,8 +190,9 @@ def test_course_exercises_every_chapter_has_three_kinds_and_references_match_the
 
     library = {"00.c1": normalised_entropy, "01.c1": mobility, "02.c1": detection_probability,
                "03.c1": lambda p: float(shannon_entropy(p).mean()), "04.c1": expected_confusion,
-               "07.c1": mean_per_object_accuracy}
-    for chapter in ("00", "01", "02", "03", "04", "07"):
+               "05.c1": _attl_gamma, "06.c1": _lssvm_alpha_b, "07.c1": mean_per_object_accuracy,
+               "08.c1": _coral, "09.c1": _log_odds_cell}
+    for chapter in ("00", "01", "02", "03", "04", "05", "06", "07", "08", "09"):
         importlib.import_module(f"tactile_lib.graders.ch{chapter}")
         importlib.import_module(f"tactile_lib.graders.ch{chapter}_course")
         exs = E.chapter_exercises(chapter)
