@@ -41,6 +41,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..runtime import check_rng
+from .materials import (
+    _positive as _check,  # one finite-positive check for every material parameter
+)
 
 __all__ = [
     "SurfaceTexture",
@@ -53,13 +56,6 @@ __all__ = [
     "object_by_name",
     "texture_profile",
 ]
-
-
-def _check(name: str, value, *, allow_zero: bool = False) -> None:
-    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-    if not ok or value < 0 or (value == 0 and not allow_zero):
-        need = "non-negative" if allow_zero else "positive"
-        raise ValueError(f"{name} must be a {need} finite number; received {value!r}")
 
 
 @dataclass(frozen=True)
