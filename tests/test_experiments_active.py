@@ -94,3 +94,8 @@ def test_protocol_never_trains_on_a_test_trial():
         assert not (trained[:, None, :] == test_rows[None, :, :]).all(-1).any()
     with pytest.raises(ValueError, match="test_trials"):
         prepare_active_split(f, test_trials=np.arange(11))
+
+
+def test_claims_on_the_standin_are_marked():
+    assert load_property_features("standin").claim_note == "synthetic stand-in"
+    assert load_property_features("kaboli_ral").claim_note == ""

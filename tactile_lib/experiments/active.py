@@ -58,6 +58,12 @@ class PropertyFeatures:
     gp_params: dict
     test_trials: np.ndarray | None = None
 
+    @property
+    def claim_note(self) -> str:
+        """``"synthetic stand-in"`` for the stand-in, else ``""``: pass as ``register_claim(..., note=...)``
+        so the scoreboard marks claims measured on stand-in data."""
+        return "synthetic stand-in" if self.source == "synthetic stand-in" else ""
+
 
 def _thermal_pca():
     try:

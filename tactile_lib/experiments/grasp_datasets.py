@@ -20,6 +20,7 @@ from ..datasets import save_dataset
 from ..datasets.uskin import DATASET_NAME, RecordedProcedure, write_hdf5
 from ..features.grasp import grasp_feature_specs
 from ..recognition.procedures import SHORT_WINDOW_S, procedure_features
+from ..sim.uskin import USkinConfig
 from . import run_repetitions
 
 #: The manifest's description (kept verbatim so the committed file regenerates byte-identical).
@@ -27,6 +28,8 @@ _DATASET_DESCRIPTION = "The chapter-07 grasp dataset: simulated procedures, thei
 
 __all__ = ["N_POSES", "N_GRASPS", "RAW_KEEP", "generate_uskin_dataset", "export_simulated_hdf5", "main"]
 
+#: The sensor's frame rate, Hz: one source, the simulated sensor's configuration (kirby-uskin §III-A).
+USKIN_RATE = USkinConfig().rate
 N_POSES = 5
 N_GRASPS = 15
 #: (object, pose, grasp) of the procedures whose raw readings the committed dataset keeps.
@@ -75,7 +78,7 @@ def generate_uskin_dataset(*, seed: int = 7, n_grasps: int = N_GRASPS, n_poses: 
         "grasp": df["grasp"].to_numpy(np.int64), "n_frames": df["n_frames"].to_numpy(np.int64),
         "dropped": df["dropped"].to_numpy(bool), "valid": df["valid"].to_numpy(bool),
         "short_start": df["short_start"].to_numpy(np.int64), "static_frame": df["static_frame"].to_numpy(np.int64),
-        "rate": np.asarray(180.0),
+        "rate": np.asarray(USKIN_RATE),
     }
     for c in ("dynamic", "short", "static"):
         arrays[f"X_{c}"] = np.stack(df[c].to_list()).astype(np.float64)
@@ -98,7 +101,7 @@ def generate_uskin_dataset(*, seed: int = 7, n_grasps: int = N_GRASPS, n_poses: 
                       raw_palm_poses=pp, raw_object_poses=op)
     if save:
         save_dataset(DATASET_NAME, arrays, seed=seed, folder=folder,
-                     params={"n_poses": n_poses, "n_grasps": n_grasps, "objects": list(objs), "rate_hz": 180.0,
+                     params={"n_poses": n_poses, "n_grasps": n_grasps, "objects": list(objs), "rate_hz": USKIN_RATE,
                              "short_window_s": SHORT_WINDOW_S, "raw_keep": [list(k) for k in keep]},
                      description=_DATASET_DESCRIPTION)
     arrays["generation_seconds"] = np.asarray(seconds)
@@ -122,7 +125,7 @@ def export_simulated_hdf5(path, *, seed: int = 7, n_grasps: int = N_GRASPS, n_po
     df = run_repetitions(_one_procedure, n, rng=seed, n_jobs=n_jobs, progress=progress, desc="uSkin export",
                          objects=objs, n_poses=n_poses, n_grasps=n_grasps, keep="all")
     procs = [RecordedProcedure(objs[int(r.object)], int(r.pose), int(r.grasp), r.raw.astype(float) / 1000.0,
-                               np.arange(r.raw.shape[0]) / 180.0) for r in df.itertuples()]
+                               np.arange(r.raw.shape[0]) / USKIN_RATE) for r in df.itertuples()]
     return write_hdf5(path, procs, layout=layout, compression=compression)
 
 
