@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = [
+    "check_vector",
     "live_temps",
     "SCALES",
     "SCALE",
@@ -109,6 +110,17 @@ def check_rng(rng=None) -> np.random.Generator:
         "rng must be None, an int seed, a numpy SeedSequence or a numpy Generator; "
         f"received {type(rng).__name__}"
     )
+
+
+def check_vector(name: str, x, size: int = 3) -> np.ndarray:
+    """``x`` as a finite float vector of shape ``(size,)`` (a point or direction, m); a ValueError
+    naming ``name``, the expected shape and what was received otherwise."""
+    a = np.asarray(x, dtype=float)
+    if a.shape != (size,):
+        raise ValueError(f"{name} must have shape ({size},); received shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite; received {a.tolist()}")
+    return a
 
 
 def spawn_rngs(rng, n: int) -> list[np.random.Generator]:

@@ -46,3 +46,20 @@ def pytest_sessionfinish(session, exitstatus):
 
 # The policy-test fixtures are deliberately bad notebooks: never let nbval execute them.
 collect_ignore_glob = ["fixtures/*.ipynb"]
+
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def _torch_one_thread():
+    """Tests that use torch run it on one thread (deterministic timing; small networks are fastest
+    that way); torch is not imported for tests that do not use it."""
+    torch = sys.modules.get("torch")
+    if torch is None:
+        yield
+        return
+    n = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(n)

@@ -3,7 +3,6 @@
 import numpy as np
 import pandas as pd
 import pytest
-import torch
 
 from tactile_lib.experiments.xavtnet import (
     XAVTNetData,
@@ -20,14 +19,6 @@ from tactile_lib.experiments.xavtnet import (
     xavtnet_repetition,
 )
 from tactile_lib.visuotactile.pointnet import XAVTNetConfig
-
-
-@pytest.fixture(autouse=True)
-def _one_thread():
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
 
 
 @pytest.fixture(scope="module")

@@ -190,3 +190,13 @@ def test_find_workbook(tmp_path, monkeypatch):
     monkeypatch.setenv("TACTILE_HOME", str(tmp_path / "nope"))
     with pytest.raises(ValueError, match="TACTILE_HOME"):
         runtime.find_workbook()
+
+
+@pytest.mark.parametrize("x,match", [((1, 2), r"shape \(3,\)"), ((1, 2, float("nan")), "finite"),
+                                     ([[1, 2, 3]], r"shape \(3,\)")])
+def test_check_vector_names_the_argument(x, match):
+    from tactile_lib.runtime import check_vector
+
+    with pytest.raises(ValueError, match=f"origin must .*{match}|origin must be {match}"):
+        check_vector("origin", x)
+    assert check_vector("origin", (1, 2, 3)).tolist() == [1.0, 2.0, 3.0]

@@ -13,14 +13,6 @@ from tactile_lib.visuotactile.pointnet import (
 )
 
 
-@pytest.fixture(autouse=True)
-def _one_thread():
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
-
-
 def _data(n=24, m=32, seed=0):
     g = np.random.default_rng(seed)
     y = np.arange(n) % 3

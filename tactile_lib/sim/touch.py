@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..runtime import check_rng
+from ..runtime import check_rng, check_vector
 
 __all__ = ["TaxelArrayConfig", "TouchResult", "guarded_touch", "sample_bbox_touch", "taxel_grid"]
 
@@ -131,15 +131,6 @@ class TouchResult:
     points: np.ndarray
 
 
-def _vec3(x, name: str) -> np.ndarray:
-    a = np.asarray(x, dtype=float)
-    if a.shape != (3,):
-        raise ValueError(f"{name} must have shape (3,); received shape {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be finite; received {a}")
-    return a
-
-
 def taxel_grid(origin, direction, *, config: TaxelArrayConfig | None = None, roll: float = 0.0) -> np.ndarray:
     """Taxel positions of an array centred on ``origin`` and facing ``direction``.
 
@@ -152,8 +143,8 @@ def taxel_grid(origin, direction, *, config: TaxelArrayConfig | None = None, rol
         World positions, m, row-major (row index slowest).
     """
     cfg = config or TaxelArrayConfig()
-    o = _vec3(origin, "origin")
-    d = _vec3(direction, "direction")
+    o = check_vector("origin", origin)
+    d = check_vector("direction", direction)
     n = np.linalg.norm(d)
     if n < 1e-12:
         raise ValueError("direction must be a non-zero vector")
@@ -203,7 +194,7 @@ def guarded_touch(world, origin, direction, *, config: TaxelArrayConfig | None =
         raise ValueError(f"max_distance must be a positive length in m; received {max_distance!r}")
     if not np.isfinite(roll):
         raise ValueError(f"roll must be finite (rad); received {roll}")
-    d = _vec3(direction, "direction")
+    d = check_vector("direction", direction)
     if np.linalg.norm(d) < 1e-12:
         raise ValueError("direction must be a non-zero vector")
     d = d / np.linalg.norm(d)
@@ -263,7 +254,7 @@ def sample_bbox_touch(aabb, rng=None, *, standoff: float = 0.05, faces=None) -> 
         Index of the chosen face in ``(-x, +x, -y, +y, +z)``.
     """
     g = check_rng(rng)
-    lo, hi = (_vec3(a, "aabb") for a in aabb)
+    lo, hi = (check_vector("aabb", a) for a in aabb)
     if np.any(hi <= lo):
         raise ValueError(f"aabb must have hi > lo on every axis; received lo={lo}, hi={hi}")
     if not (np.isfinite(standoff) and standoff >= 0):

@@ -46,7 +46,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..runtime import check_rng
+from ..runtime import check_rng, check_vector
 
 __all__ = [
     "FACE_NAMES",
@@ -173,15 +173,6 @@ class TaxelLayout:
 
 
 # ---------------------------------------------------------------------------------------------- grid
-def _vec3(name: str, x) -> np.ndarray:
-    a = np.asarray(x, dtype=float)
-    if a.shape != (3,):
-        raise ValueError(f"{name} must have shape (3,); received shape {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be finite; received {a.tolist()}")
-    return a
-
-
 @dataclass(frozen=True)
 class BoxGrid:
     """An axis-aligned box ``[lo, hi]`` (m) cut into ``shape = (nx, ny, nz)`` equal cells.
@@ -202,7 +193,7 @@ class BoxGrid:
     shape: tuple
 
     def __post_init__(self) -> None:
-        lo, hi = _vec3("lo", self.lo), _vec3("hi", self.hi)
+        lo, hi = check_vector("lo", self.lo), check_vector("hi", self.hi)
         if np.any(hi - lo <= 0):
             raise ValueError(f"the bounding box is degenerate: need hi > lo on every axis; received lo={lo.tolist()}, "
                              f"hi={hi.tolist()}")
@@ -217,7 +208,7 @@ class BoxGrid:
     @classmethod
     def from_resolution(cls, lo, hi, resolution: float) -> BoxGrid:
         """The box cut into cells of about ``resolution`` m (at least one per axis; the box is kept exactly)."""
-        lo, hi = _vec3("lo", lo), _vec3("hi", hi)
+        lo, hi = check_vector("lo", lo), check_vector("hi", hi)
         if not isinstance(resolution, (int, float, np.floating)) or not np.isfinite(resolution) or resolution <= 0:
             raise ValueError(f"resolution must be a positive length in m; received {resolution!r}")
         if np.any(hi - lo <= 0):
@@ -714,7 +705,7 @@ def sample_touch_candidates(lo, hi, n: int, *, rng=None, margin: float = 0.0) ->
     -------
     TouchCandidates
     """
-    lo, hi = _vec3("lo", lo), _vec3("hi", hi)
+    lo, hi = check_vector("lo", lo), check_vector("hi", hi)
     if np.any(hi - lo <= 0):
         raise ValueError(f"the bounding box is degenerate: need hi > lo on every axis; received lo={lo.tolist()}, "
                          f"hi={hi.tolist()}")
@@ -752,14 +743,14 @@ def uniform_touch_candidates(lo, hi, *, tile=(0.04, 0.03), robot_base=(-1.0, 0.0
     TouchCandidates
         In visiting order; bottom face excluded.
     """
-    lo, hi = _vec3("lo", lo), _vec3("hi", hi)
+    lo, hi = check_vector("lo", lo), check_vector("hi", hi)
     if np.any(hi - lo <= 0):
         raise ValueError(f"the bounding box is degenerate: need hi > lo on every axis; received lo={lo.tolist()}, "
                          f"hi={hi.tolist()}")
     tile = np.asarray(tile, dtype=float)
     if tile.shape != (2,) or not np.all(np.isfinite(tile)) or np.any(tile <= 0):
         raise ValueError(f"tile must be two positive lengths (m); received {tile.tolist()}")
-    base = _vec3("robot_base", robot_base)
+    base = check_vector("robot_base", robot_base)
     axes, _ = _face_geometry(lo, hi)
     centre = 0.5 * (lo + hi)
     face_centres = []
